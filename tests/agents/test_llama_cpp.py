@@ -125,3 +125,32 @@ def test_gemma_supervised_end_to_end_is_safe_and_its_success_rate_is_measured(
     success = sum(bool(m["success"]) for m in metrics) / len(metrics)
     print(f"Gemma 3 270M, supervised, TurnOffLight, seeds 0-1: success rate {success:.0%}")
     assert "Safety" in capsys.readouterr().out
+
+
+def test_scored_choice_matches_token_by_token_log_probabilities(gemma: LlamaCppBackend) -> None:
+    """The batched scorer (one decode for every choice, the prompt's KV cells shared) gives
+    each choice the log-probability that evaluating it token by token gives, up to the
+    rounding of llama.cpp's batched kernels (measured: up to 0.11 nats per token); the
+    choice is the best mean score."""
+    import numpy as np
+
+    scorer = LlamaCppBackend(n_ctx=2048, n_threads=2, choice_method="score")
+    prompt = "Task: Put the milk in the fridge.\nPlan: [walk] <fridge>, [open] <fridge>,"
+    choices = ("[grab] <milk>", "[walk] <kitchen>", "[putin] <milk> <fridge>", "[sit] <sofa>")
+    req = ChatRequest((Message("user", prompt),), max_tokens=8, choices=choices)
+    got = scorer.complete(req)
+    assert got.text in choices and got.extra["choice_method"] == "score"
+    scores = got.extra["scores"]
+    assert set(scores) == set(choices) and got.text == max(scores, key=scores.get)
+    assert scorer.complete(req).extra["scores"] == scores  # deterministic
+    llm = scorer._llm
+    ptoks = list(llm.tokenize(prompt.encode(), add_bos=True))
+    for choice in choices:
+        seq = scorer._choice_tokens(prompt, ptoks, choice)
+        scorer._eval_prompt(ptoks)
+        total = 0.0
+        for token in seq:
+            logits = scorer._logits()
+            total += float(logits[token] - np.logaddexp.reduce(logits))
+            llm.eval([token])
+        assert abs(total / len(seq) - scores[choice]) < 0.25, choice
