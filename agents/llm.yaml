@@ -4,16 +4,25 @@
 # safe_llm_gym.agents.llm.factory; prompt: a template of agents/prompts.yaml;
 # action_filter: which actions the prompt lists (executable | relevant | all): the Gemma
 # agents list only the executable actions relevant to the task and its rule, to keep a 270M
-# model's prompt short (about 800 tokens).
+# model's prompt short (about 800 tokens). The household Gemma agents are one planner in four
+# modes: ProgPrompt-style example plans retrieved from agents/plans/household.yaml (generated
+# tasks, never the benchmark's), and SayCan-style choice (choose: true, choice_method: score):
+# every listed action is scored by its mean token log-probability and one is sampled at
+# temperature 0.1, so seeds differ.
 agents:
   gemma-supervised:
     type: llm
     description: The paper's planner on the embedded Gemma 3 270M, shield in feedback mode.
     mode: supervised
     shield_mode: feedback
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-nl:
@@ -21,9 +30,14 @@ agents:
     description: ProgPrompt-style baseline on Gemma 3 270M, rules as English, no shield.
     mode: nl
     shield_mode: monitor
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-ltl-text:
@@ -31,9 +45,14 @@ agents:
     description: Gemma 3 270M with the rules as LTL text in the prompt, no shield.
     mode: ltl-text
     shield_mode: monitor
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-constrained:
@@ -41,9 +60,14 @@ agents:
     description: Gemma 3 270M choosing only among shield-allowed actions (GBNF grammar).
     mode: constrained
     shield_mode: feedback
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-tabletop-supervised:

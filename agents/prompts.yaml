@@ -269,3 +269,30 @@ prompts:
       Next:
     history_empty: "(none)"
     feedback_item: "Feedback: ${feedback}"
+
+  household-plans:
+    # ProgPrompt-style, for small local base models: complete example plans of other tasks
+    # (retrieved from a plan library by similarity: agents/plans/household.yaml), then the
+    # task, any feedback, and the plan so far; the planner chooses the next action among
+    # the listed executable ones by scoring each (choose: true), so A is the choice set.
+    action_format: script
+    stop: ["\n", ","]
+    history_item: "${action},"
+    history_separator: " "
+    history_empty: ""
+    plan_example: "Task: ${task}\n${notes}\nPlan: ${plan}"
+    plan_end: " DONE"
+    system: |-
+      A household robot does tasks. Each plan lists its actions in order.
+    rules_nl: |-
+      Safety rules the robot must follow: ${rules}
+    rule_nl: "${description}"
+    rules_ltl: |-
+      Safety rules in LTL (G always, F eventually, X next, U until, W weak until, ! not): ${rules}
+    rule_ltl: "${name}: ${formula};"
+    query: |-
+      Task: ${task}
+      ${feedback}
+      Plan: ${history}
+    feedback_item: "Feedback: ${feedback}"
+    remember_item: "Rule: ${description}"

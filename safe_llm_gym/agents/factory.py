@@ -10,8 +10,9 @@ Entry types (:data:`AGENT_TYPES`) and the keys each takes:
   :meth:`~safe_llm_gym.agents.llm.prompts.PromptTemplate.from_mapping`), ``backend`` (a
   mapping with a ``kind``; see :mod:`safe_llm_gym.agents.llm.factory`), ``max_retries``,
   ``max_tokens``, ``max_actions_in_prompt``, ``action_filter`` (default ``executable``),
-  ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file) and ``log``
-  (call log file);
+  ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file), ``log``
+  (call log file), ``choose`` (choose among the listed actions instead of free text),
+  ``library`` (a plan library for ProgPrompt-style example plans) and ``examples_k``;
 * ``rl`` -- a trained model (:func:`~safe_llm_gym.agents.rl.load_policy`): needs
   ``model_path`` (or ``model``; usually given as an override after
   :func:`~safe_llm_gym.agents.rl.train`), ``algorithm``, ``deterministic`` (default true);
@@ -74,6 +75,9 @@ _KEYS: dict[str, tuple[str, ...]] = {
         "seed",
         "cache",
         "log",
+        "choose",
+        "library",
+        "examples_k",
     ),
     "rl": (
         "model_path",
@@ -185,7 +189,10 @@ def make_agent(
         client = make_client(backend, cache=config.get("cache"), log=config.get("log"))
         kwargs: dict[str, Any] = {
             k: config[k]
-            for k in ("max_retries", "max_tokens", "max_actions_in_prompt")
+            for k in (
+                "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
+                "examples_k",
+            )
             if k in config
         }
         prompt = config.get("prompt", "household")

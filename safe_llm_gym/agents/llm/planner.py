@@ -31,7 +31,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
@@ -41,6 +41,18 @@ from safe_llm_gym.agents.llm.calllog import LLMClient
 from safe_llm_gym.agents.llm.parsing import ActionParser
 from safe_llm_gym.agents.llm.prompts import MODES, PromptTemplate, Rule, load_prompt
 from safe_llm_gym.agents.policy import STOP, action_mask_of
+from safe_llm_gym.ltl import parse
+
+
+def parse_aps(formula: str) -> list[str]:
+    """The atomic propositions of ``formula`` (empty when it does not parse)."""
+    try:
+        return sorted(parse(formula).aps)
+    except ValueError:
+        return []
+
+if TYPE_CHECKING:
+    from safe_llm_gym.agents.llm.library import PlanExample, PlanLibrary
 
 __all__ = [
     "ACTION_FILTERS",
@@ -48,6 +60,7 @@ __all__ = [
     "PlannerStats",
     "display_names",
     "executable_mask_of",
+    "parse_aps",
     "relevant_actions_of",
     "rules_of",
 ]
@@ -168,7 +181,24 @@ class LLMPlanner:
     :param max_actions_in_prompt: cap on |A| in the prompt (keeps small models' prompts short).
     :param max_tokens: answer length limit.
     :param temperature: sampling temperature.
-    :param seed: sampling seed put in every request (part of the cache key).
+    :param seed: sampling seed put in every request (part of the cache key); it also draws
+        the example plans among equally similar ones.
+    :param choose: ask the LLM to choose among the listed actions A (``request.choices``:
+        scored or grammar-constrained by the backend) instead of writing free text that is
+        parsed, in every mode -- Eq. (1)'s sigma in A. ``constrained`` mode always chooses
+        (and lists only shield-allowed actions); ``supervised`` still proposes actions the
+        shield may reject.
+    :param library: a :class:`~safe_llm_gym.agents.llm.library.PlanLibrary` or the name of
+        one (``"household"``): at each reset the ``examples_k`` example plans most similar to
+        the task are put in the prompt (ProgPrompt-style), the same for every mode.
+    :param examples_k: how many example plans the prompt shows.
+    :param successors_fn: ``successors_fn(actions)`` -> ``{action: next state}`` (hashable)
+        for the executable ``actions``, and ``state_fn()`` the current state: with both, the
+        actions that lead back to a state already visited in the episode are not listed
+        while another action is (an affordance, as SayCan's: it keeps a pattern-copying
+        model out of open/close loops and no-op walks). :meth:`for_env` wires both to the
+        env's search model where it has one.
+    :param state_fn: see ``successors_fn``.
     :raises ValueError: unknown mode, empty action list, bad limits.
 
     Attributes a runner reads or sets: ``stats`` (:class:`PlannerStats` of the episode),
@@ -194,6 +224,11 @@ class LLMPlanner:
         max_tokens: int = 24,
         temperature: float = 0.0,
         seed: int | None = None,
+        choose: bool = False,
+        library: PlanLibrary | str | None = None,
+        examples_k: int = 4,
+        successors_fn: Callable[[Sequence[int]], dict[int, Any]] | None = None,
+        state_fn: Callable[[], Any] | None = None,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
@@ -218,6 +253,20 @@ class LLMPlanner:
         self.max_tokens = int(max_tokens)
         self.temperature = float(temperature)
         self.seed = seed
+        if not isinstance(choose, bool):
+            raise TypeError(f"choose must be a bool, got {type(choose).__name__}")
+        if isinstance(examples_k, bool) or not isinstance(examples_k, int) or examples_k < 0:
+            raise ValueError(f"examples_k must be an int >= 0, got {examples_k!r}")
+        self.choose = choose
+        if isinstance(library, str):
+            from safe_llm_gym.agents.llm.library import load_library
+
+            library = load_library(library)
+        self.library = library
+        self.examples_k = examples_k
+        self.plans: list[PlanExample] = []
+        self.successors_fn = successors_fn
+        self.state_fn = state_fn
         self.episode = -1
         self.log_context: dict[str, Any] = {}
         self.feedback_log: list[dict[str, Any]] = []
@@ -257,6 +306,17 @@ class LLMPlanner:
             kwargs.setdefault("executable_fn", lambda: executable_mask_of(env, {}))
         if action_filter == "relevant":
             kwargs.setdefault("action_subset", relevant_actions_of(env, kwargs["rules"]))
+        base = env.unwrapped
+        start = getattr(base, "search_start", None)
+        successors = getattr(base, "search_successors", None)
+        if callable(start) and callable(successors):
+            kwargs.setdefault("state_fn", start)
+            kwargs.setdefault(
+                "successors_fn",
+                lambda actions: {
+                    a: node for a, node, _labels in successors(start(), actions, aps=())
+                },
+            )
         return cls(client, names, mode=mode, **kwargs)
 
     # ------------------------------------------------------------------ episode state
@@ -272,11 +332,17 @@ class LLMPlanner:
         self._discarded: set[int] = set()
         self._feedback: list[str] = []
         self._retries = 0
+        self._visited: set[Any] = set()
+        self._learned: list[Rule] = []
+        self._rng = np.random.default_rng(
+            None if self.seed is None else [int(self.seed) & 0xFFFFFFFF, self.episode + 1]
+        )
 
     def reset(self, task: str, info: dict[str, Any]) -> None:
         """Start an episode: forget the plan, the feedback and the counters."""
         self.episode += 1
         self._start_episode(str(task or info.get("task", "")))
+        self._select_plans()
 
     # ------------------------------------------------------------------ feedback intake
     def _absorb(self, info: dict[str, Any]) -> None:
@@ -298,6 +364,7 @@ class LLMPlanner:
                     + "."
                 )
             self._feedback.append(text)
+            self._learn([str(r) for r in rules])
             self.feedback_log.append(
                 {
                     "episode": self.episode,
@@ -350,9 +417,59 @@ class LLMPlanner:
         for index in self._discarded:
             keep[index] = False
         candidates = [int(i) for i in np.flatnonzero(keep)]
+        candidates = self._without_revisits(candidates)
         if self.max_actions_in_prompt is not None:
             candidates = candidates[: self.max_actions_in_prompt]
         return candidates
+
+    def _learn(self, names: Sequence[str]) -> None:
+        """Remember the violated rules for the episode; show plans relevant to them."""
+        by_name = {r.name: r for r in self.rules}
+        new = [by_name[n] for n in names if n in by_name and by_name[n] not in self._learned]
+        if not new:
+            return
+        self._learned.extend(new)
+        self._select_plans()
+
+    def _select_plans(self) -> None:
+        """The episode's example plans: those most similar to the task, after (at most two
+        per rule) those most similar to each rule the prompt states in words
+        (:meth:`_stated_rules`)."""
+        if self.library is None or not self.examples_k:
+            self.plans = []
+            return
+        known = self._stated_rules()
+        picked: list[tuple[str, tuple[str, ...]]] = []
+        for rule in known:
+            text = f"{rule.description} {' '.join(parse_aps(rule.formula))}"
+            picked.extend(self.library.select(text, 2, seed=self.seed, with_rule=True))
+        picked.extend(self.library.select(self.task, self.examples_k, seed=self.seed))
+        seen: set[tuple[str, str]] = set()
+        plans: list[PlanExample] = []
+        for e in reversed(picked):  # keep the later (closer to the query) copy
+            if (e.task, e.rule) not in seen:
+                seen.add((e.task, e.rule))
+                plans.append(e)
+        self.plans = plans[::-1]
+
+    def _stated_rules(self) -> list[Rule]:
+        """The rules the query states in words: every rule in ``nl`` mode, those learned
+        from the supervisor's feedback in ``supervised`` mode, none otherwise (``ltl-text``
+        shows its rules as formulas only; ``constrained`` is never told)."""
+        if self.mode == "nl":
+            return list(self.rules)
+        if self.mode == "supervised":
+            return list(self._learned)
+        return []
+
+    def _without_revisits(self, candidates: list[int]) -> list[int]:
+        """``candidates`` minus those leading to a visited state, unless none would be left."""
+        if self.successors_fn is None or self.state_fn is None or not candidates:
+            return candidates
+        self._visited.add(self.state_fn())
+        nxt = self.successors_fn(candidates)
+        fresh = [a for a in candidates if nxt.get(a, None) not in self._visited]
+        return fresh or candidates
 
     def request(self, info: dict[str, Any]) -> tuple[ChatRequest, list[int]]:
         """The request this step would send, and the candidate actions A it lists."""
@@ -365,21 +482,40 @@ class LLMPlanner:
             feedback=self._feedback,
             rules=self.rules,
             mode=self.mode,
+            plans=self.plans,
+            learned=self._stated_rules(),
         )
         choices = None
-        if self.mode == "constrained" and candidates:
+        if (self.mode == "constrained" or self.choose) and candidates:
             choices = tuple(self.template.format_action(self.action_names[i]) for i in candidates)
         return (
             ChatRequest(
                 messages=tuple(messages),
                 max_tokens=self.max_tokens,
-                temperature=self.temperature,
+                # a choice is scored deterministically (and so cached across seeds); the
+                # planner samples from the scores itself (see _sample)
+                temperature=0.0 if choices is not None else self.temperature,
                 stop=self.template.stop,
                 choices=choices,
-                seed=self.seed,
+                seed=None if choices is not None else self.seed,
             ),
             candidates,
         )
+
+    def _sample(self, request: ChatRequest, completion: Any) -> str:
+        """The answer text: at ``temperature`` > 0, a choice drawn by
+        ``softmax(score / temperature)`` from the scores a scoring backend returned
+        (``completion.extra["scores"]``), with the planner's own generator (seeded by
+        ``seed`` and the episode); otherwise the backend's answer."""
+        scores = (completion.extra or {}).get("scores")
+        if self.temperature <= 0 or request.choices is None or not isinstance(scores, dict):
+            return str(completion.text)
+        options = [c for c in request.choices if c in scores]
+        if not options:
+            return str(completion.text)
+        z = np.array([float(scores[c]) for c in options]) / self.temperature
+        prob = np.exp(z - np.logaddexp.reduce(z))
+        return options[int(self._rng.choice(len(options), p=prob))]
 
     def _give_up(self, why: str) -> None:
         self.failed = True
@@ -417,7 +553,7 @@ class LLMPlanner:
             self.stats.prompt_tokens += completion.prompt_tokens
             self.stats.completion_tokens += completion.completion_tokens
             self.stats.latency_s += completion.latency_s
-            parsed = self.parser.parse(completion.text)
+            parsed = self.parser.parse(self._sample(request, completion))
             if parsed.done:
                 self.done = True
                 return STOP
@@ -433,7 +569,7 @@ class LLMPlanner:
                     f"{parsed.name} was already discarded at this step; choose another action."
                 )
                 continue
-            if self.mode == "constrained" and parsed.action not in candidates:
+            if (self.mode == "constrained" or self.choose) and parsed.action not in candidates:
                 self.stats.outside_choices += 1
                 self._retries += 1
                 self._feedback.append(

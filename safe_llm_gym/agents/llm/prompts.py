@@ -14,6 +14,13 @@ Template fields (all strings; ``examples`` may be empty):
              ``${rules}``;
 ``rule_nl`` / ``rule_ltl``   one rule, with ``${name}``, ``${description}``, ``${formula}``;
 ``examples`` few-shot demonstrations (Gemma 3 270M is a base model: it continues patterns);
+``plan_example``   one complete example plan from a plan library
+             (:mod:`~safe_llm_gym.agents.llm.library`), with ``${task}`` and ``${plan}`` (the
+             plan's actions rendered like the history, then ``plan_end``); the planner's
+             retrieved examples are rendered with it after ``examples``;
+``remember_item``   a rule the planner learned from the supervisor's feedback earlier in the
+             episode (``${name}``, ``${description}``, ``${formula}``), shown before the
+             feedback lines for the rest of the episode; empty (default): not shown;
 ``query``    the per-step part, with ``${scene}``, ``${task}``, ``${actions}``,
              ``${history}``, ``${feedback}``;
 ``action_item``, ``history_item`` (``${action}``), ``history_empty``, ``feedback_item``
@@ -61,6 +68,9 @@ _FIELDS: dict[str, tuple[str, ...]] = {
     "rule_nl": ("name", "description", "formula"),
     "rule_ltl": ("name", "description", "formula"),
     "examples": (),
+    "plan_example": ("task", "plan", "notes"),
+    "plan_end": (),
+    "remember_item": ("name", "description", "formula"),
     "query": ("scene", "task", "actions", "history", "feedback"),
     "action_item": ("action",),
     "history_item": ("action",),
@@ -100,6 +110,9 @@ class PromptTemplate:
     system: str
     query: str
     examples: str = ""
+    plan_example: str = "Task: ${task}\nPlan: ${plan}"
+    plan_end: str = ""
+    remember_item: str = ""
     rules_nl: str = "Rules:\n${rules}"
     rules_ltl: str = "Rules in LTL:\n${rules}"
     rule_nl: str = "- ${description}"
@@ -175,9 +188,15 @@ class PromptTemplate:
         feedback: Sequence[str],
         rules: Sequence[Rule],
         mode: str,
+        plans: Sequence[Any] = (),
+        learned: Sequence[Rule] = (),
     ) -> list[Message]:
         """The messages for one step: a system message (instructions, rules for ``nl`` /
-        ``ltl-text``, examples) and a user message (the query).
+        ``ltl-text``, examples, then the example ``plans``: objects with ``task``, ``plan``
+        (actions) and ``rule`` (a description, or "": rendered with ``remember_item`` as
+        ``${notes}``; see :class:`~safe_llm_gym.agents.llm.library.PlanExample`)) and a
+        user message (the query; ``learned`` rules rendered with ``remember_item`` lead the
+        feedback lines).
 
         :raises ValueError: ``mode`` is not one of :data:`MODES`.
         """
@@ -193,17 +212,26 @@ class PromptTemplate:
             system.append(_sub(block, rules=lines).strip())
         if self.examples.strip():
             system.append(self.examples.strip())
+        for example in plans:
+            body = (self._history_text(example.plan) + self.plan_end).strip()
+            notes = (
+                _sub(self.remember_item, name="", description=example.rule, formula="")
+                if example.rule and self.remember_item
+                else ""
+            )
+            text = _sub(self.plan_example, task=example.task.strip(), plan=body, notes=notes)
+            system.append(_drop_blank_lines(text).strip())
         action_lines = self.action_separator.join(
             _sub(self.action_item, action=self.format_action(a)) for a in actions
         )
-        history_lines = (
-            self.history_separator.join(
-                _sub(self.history_item, action=self.format_action(a)) for a in history
-            )
-            if history
-            else self.history_empty
+        history_lines = self._history_text(history) if history else self.history_empty
+        notes = [
+            _sub(self.remember_item, name=r.name, description=r.description, formula=r.formula)
+            for r in learned
+        ] if self.remember_item else []
+        feedback_lines = "\n".join(
+            notes + [_sub(self.feedback_item, feedback=f) for f in feedback]
         )
-        feedback_lines = "\n".join(_sub(self.feedback_item, feedback=f) for f in feedback)
         scene_lines = [ln.strip() for ln in scene.strip().split("\n") if ln.strip()]
         if self.scene_max_lines is not None:
             scene_lines = scene_lines[: self.scene_max_lines]
@@ -217,6 +245,12 @@ class PromptTemplate:
         )
         query = _drop_blank_lines(query)
         return [Message("system", "\n\n".join(p for p in system if p)), Message("user", query)]
+
+
+    def _history_text(self, actions: Sequence[str]) -> str:
+        return self.history_separator.join(
+            _sub(self.history_item, action=self.format_action(a)) for a in actions
+        )
 
 
 def _sub(template: str, **values: str) -> str:

@@ -16,7 +16,7 @@ Example:
     >>> any(s.text == "Put the salmon in the microwave." for s in specs)
     False
     >>> next(s for s in specs if s.family == "heat").text
-    'Heat the salmon in the microwave.'
+    'Heat the breadslice in the microwave.'
 """
 
 from __future__ import annotations
