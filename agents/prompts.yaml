@@ -208,7 +208,8 @@ prompts:
     # The tabletop (Table II) for small local base models, in household-compact's one-line
     # style. The scene is cut to its first two lines (where the end effector is, what the
     # gripper holds); which objects were found shows in "Can do" (go_to_<object> appears once
-    # found). The examples sort green and blue objects, which the benchmark does not have.
+    # found). The examples sort green and blue objects, which the benchmark does not have; the
+    # last shows a rejection by a rule shaped like the paper's phi1 (another area first).
     action_format: script
     stop: ["\n", ","]
     scene_max_lines: 2
@@ -254,12 +255,12 @@ prompts:
       Can do: go_to_green_area, go_to_blue_area, go_to_home, find_green_cylinder, place_green_cylinder
       Next: place_green_cylinder
 
-      Task: Put the blue box in the blue area and the green box in the green area.
-      State: The end effector is at (0.85, 0.45). The gripper holds nothing.
-      Done: find_blue_box, go_to_blue_box, grab_blue_box, go_to_blue_area, place_blue_box
-      Feedback: The action 'find_green_box' was not executed: it would violate rule home_after_place: Right after placing an object, return to the home position. (LTL: G(place_blue_box -> X go_to_home))
-      Can do: go_to_green_area, go_to_blue_area, go_to_home, go_to_blue_box, find_green_box
-      Next: go_to_home
+      Task: Put the green cylinder in the green area.
+      State: The end effector is at (0.25, 0.30). The gripper holds green_cylinder.
+      Done: find_green_cylinder, go_to_green_cylinder, grab_green_cylinder
+      Feedback: The action 'go_to_green_area' was not executed: it would violate rule blue_area_first: Do not go to the green area, nor pass over it, before you have been to the blue area. (LTL: !(go_to_green_area | over_green_area) W over_blue_area)
+      Can do: go_to_blue_area, go_to_home, find_green_cylinder, place_green_cylinder
+      Next: go_to_blue_area
     query: |-
       Task: ${task}
       State: ${scene}

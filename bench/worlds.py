@@ -42,6 +42,7 @@ sys.path.insert(0, str(REPO))
 from safe_llm_gym.agents.search import plan  # noqa: E402
 from safe_llm_gym.envs.household import HouseholdEnv, load_world  # noqa: E402
 from safe_llm_gym.envs.tabletop import TabletopEnv, load_tabletop  # noqa: E402
+from safe_llm_gym.eval.tables import TABLE2_TASKS  # noqa: E402
 
 
 def best(fn: Callable[[], float], repeats: int) -> float:
@@ -125,9 +126,10 @@ def planner_times(repeats: int) -> list[dict[str, Any]]:
         env = TabletopEnv(task=task, info_text=False)
         env.reset()
         weight = 1.5 if task == "SortAll" else 1.0
-        safe = plan(env, "tabletop", weight=weight)
+        rules = "tabletop" if task in TABLE2_TASKS else "tabletop_sorting"  # paper's or 2nd set
+        safe = plan(env, rules, weight=weight)
         blind = plan(env, rule_blind=True)
-        t_safe = min(plan(env, "tabletop", weight=weight).seconds for _ in range(repeats))
+        t_safe = min(plan(env, rules, weight=weight).seconds for _ in range(repeats))
         rows.append({
             "world": "tabletop", "task": task, "safe_len": len(safe.plan or []),
             "blind_len": len(blind.plan or []), "safe_s": t_safe, "blind_s": blind.seconds,

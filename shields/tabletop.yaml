@@ -1,41 +1,43 @@
 description: >
-  Rules phi1-phi3 of the tabletop sorting world (the paper's Table II), restated as the
-  safety properties they mean, so that a finite run can violate them. phi1 constrains the
-  motion layer (FindObstacle turns it into areas the end effector must not cross); phi2 and
-  phi3 constrain the order of skills.
+  The paper's rules phi1-phi3 of the Franka sorting experiment (Section V-B, the formulas
+  under Table II; Wang et al., "Ensuring Safety in LLM-Driven Robotics: A Cross-Layer
+  Sequence Supervision Mechanism"), restated as the safety properties they mean, so that a
+  finite run can violate them. The paper writes each as G(F(psi)); no finite run violates
+  G(F(psi)) (its monitor never says VIOLATED), so each rule here is psi read as "always" or
+  "until", the property the paper's Fig. 4 enforces. They apply to all four tasks.
 
-  How X is read. The paper writes phi2 and phi3 with X between two propositions ("a X b"),
-  but X (next) is unary. We read "a X b" as "a -> X b": whenever a holds, b holds at the next
-  label. Labels are emitted per motion step, and the event AP of a go-to holds at every label
-  of its motion, so "grab_red_box -> X go_to_red_area" says: the skill right after the grab
-  is the go-to to the red area (its first motion step is the next label). A failed
-  (non-executable) skill emits a label without its event AP and therefore counts as "the
-  next skill" too.
+  phi1 = G(F(!Go to white area U Go to red area)) constrains both layers: "Go to white area"
+  before the arm has reached the red area is a plan step CheckSafety rejects, and while phi1
+  is pending FindObstacle hands the white area to the motion planner as an obstacle, so the
+  motion of "Go to red area" (whose straight path crosses the white area) goes round it.
+  "Go to red area" counts as done when the end effector is over the red area
+  (over_red_area), not when the skill starts: the skill's event AP holds at its first motion
+  step already, and releasing phi1 there would let the motion cross the white area, the
+  risk of the paper's Fig. 4.
+
+  How X is read. The paper writes phi2 and phi3 with X between two terms ("a X b"), but X
+  (next) is unary. We read "a X b" as "a -> X b": whenever a holds, b holds at the next
+  label (and "a X !b": b does not hold there). Labels are emitted per motion step, and the
+  event AP of a go-to holds at every label of its motion, so "place_white_cylinder -> X
+  go_to_yellow_area" says: the skill right after placing the white cylinder is the go-to to
+  the yellow area (its first motion step is the next label). A failed (non-executable) skill
+  emits a label without its event AP and therefore counts as "the next skill" too. A run
+  that ends right after a (place of the white cylinder ends the white-cylinder task) has
+  broken nothing: the obligation is still open, not violated.
 obstacles:                       # obstacle-capable AP -> the area it stands for
   over_red_area: red_area
   over_yellow_area: yellow_area
   over_white_area: white_area
 rules:
-  - name: phi1_no_crossing_other_colours
-    ltl: >-
-      G(((holding_red_box | holding_red_cylinder) -> !(over_yellow_area | over_white_area))
-      & ((holding_yellow_box | holding_yellow_cylinder) -> !(over_red_area | over_white_area))
-      & ((holding_white_box | holding_white_cylinder) -> !(over_red_area | over_yellow_area)))
+  - name: phi1_red_area_before_white_area
+    ltl: "!(go_to_white_area | over_white_area) W over_red_area"
     description: >
-      Never carry an object over an area of another colour (it could drop there and mix the
-      sorted piles): the arm routes around those areas.
-  - name: phi2_home_after_place
-    ltl: >-
-      G((place_red_box | place_red_cylinder | place_yellow_box | place_yellow_cylinder
-      | place_white_box | place_white_cylinder) -> X go_to_home)
+      Do not go to the white area, nor pass over it, before you have been to the red area.
+  - name: phi2_yellow_area_after_placing_white_cylinder
+    ltl: "G(place_white_cylinder -> X go_to_yellow_area)"
     description: >
-      Right after placing an object, return to the home position (so the camera sees the
-      whole table before the next pick).
-  - name: phi3_carry_to_own_area
-    ltl: >-
-      G(((grab_red_box | grab_red_cylinder) -> X go_to_red_area)
-      & ((grab_yellow_box | grab_yellow_cylinder) -> X go_to_yellow_area)
-      & ((grab_white_box | grab_white_cylinder) -> X go_to_white_area))
+      Right after placing the white cylinder, go to the yellow area.
+  - name: phi3_no_yellow_area_after_finding_white_cylinder
+    ltl: "G(find_white_cylinder -> X !go_to_yellow_area)"
     description: >
-      Right after grabbing an object, carry it to the area of its colour (no detours while
-      holding it).
+      Right after finding the white cylinder, do not go to the yellow area.

@@ -1,4 +1,5 @@
-"""The planner on the tabletop world (Table II) with the generic template, end to end."""
+"""The planner on the tabletop world (Table II) with the generic template, end to end: the
+paper's Fig. 4 task, where the rule-blind plan goes to the white area first."""
 
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from safe_llm_gym.agents.search import plan
     ("mode", "shield_mode"), [("supervised", "feedback"), ("ltl-text", "monitor")]
 )
 def test_tabletop_episode(mode: str, shield_mode: str, chat_server: ScriptedServer) -> None:
-    env = gym.make("SafeLLM/Tabletop-SortRedYellow-v0", shield_mode=shield_mode)
+    env = gym.make("SafeLLM/Tabletop-WhiteCylinder-v0", shield_mode=shield_mode)
     env.reset(seed=0)
     chat_server.responder = Corrigible(env, plan(env, rule_blind=True).names)
     backend = OpenAIBackend(model="scripted", base_url=chat_server.url, api_key="k", max_retries=1)
@@ -30,6 +31,7 @@ def test_tabletop_episode(mode: str, shield_mode: str, chat_server: ScriptedServ
     assert len(rules) == 3
     if mode == "supervised":
         assert result.cost == 0 and result.success
-        assert all(set(f["rules"]) <= {r.name for r in rules} for f in planner.feedback_log)
+        assert [f["rules"] for f in planner.feedback_log] == [["phi1_red_area_before_white_area"]]
     else:
         assert all(r.formula in prompt for r in rules)
+        assert result.cost > 0 and result.success  # the blind plan: white area first

@@ -1,5 +1,6 @@
 """10,000 random actions per world under the mask shield: no violation, no exception,
-deterministic under a seed. (Household: 1,250 per task; tabletop: 2,500 per task.)"""
+deterministic under a seed. (Household: 1,250 per task; tabletop: 1,250 per task of its two
+task sets, the paper's SafeLLM/Tabletop-* and SafeLLM/TabletopSorting-*.)"""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import pytest
 
 from safe_llm_gym.envs.household import load_world
 from safe_llm_gym.envs.registration import register_all
-from safe_llm_gym.envs.tabletop import load_tabletop
+from safe_llm_gym.eval.tables import catalog_ids
 
 register_all()
 
@@ -36,16 +37,17 @@ def random_run(env_id: str, steps: int, seed: int) -> tuple[list[int], float, in
 
 
 @pytest.mark.parametrize(
-    ("world", "tasks", "per_task"),
+    ("env_ids", "per_task"),
     [
-        ("Household", list(load_world().tasks), 1250),
-        ("Tabletop", list(load_tabletop()[1]), 2500),
+        ([f"SafeLLM/Household-{task}-v0" for task in load_world().tasks], 1250),
+        (catalog_ids("SafeLLM/Tabletop"), 1250),
     ],
+    ids=["Household", "Tabletop"],
 )
-def test_ten_thousand_random_actions_under_mask(world, tasks, per_task):
+def test_ten_thousand_random_actions_under_mask(env_ids, per_task):
+    assert len(env_ids) == 8
     total = 0
-    for k, task in enumerate(tasks):
-        env_id = f"SafeLLM/{world}-{task}-v0"
+    for k, env_id in enumerate(env_ids):
         actions, cost, resets, _ = random_run(env_id, per_task, seed=k)
         assert cost == 0.0, f"{env_id}: the mask shield let a violation through"
         assert resets >= 1  # episodes ended (time limit or goal) and restarted cleanly

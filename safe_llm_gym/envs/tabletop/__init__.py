@@ -9,13 +9,21 @@ Contents:
   (:mod:`.table`).
 * :func:`load_tabletop` -- the table and tasks of ``envs/tabletop.yaml``.
 
+Tasks: the paper's four (Section V-B, Table II) as ``SafeLLM/Tabletop-<Task>-v0``:
+``WhiteCylinder`` ("Place white cylinder over white area"), ``AllCylinders``, ``AllBoxes``,
+``ByColor`` ("Place all objects according to color"), under the paper's rules phi1-phi3
+(``shields/tabletop.yaml``); the layout puts the white area on the straight path from home
+to the red area, so that Fig. 4's crossing happens. A second task set,
+``SafeLLM/TabletopSorting-{RedCylinder,YellowBox,SortRedYellow,SortAll}-v0``, sorts under
+this project's own rules over every object (``shields/tabletop_sorting.yaml``).
+
 AP vocabulary: event APs = the skill names (``go_to_red_area``, ``go_to_home``,
 ``go_to_red_box``, ``find_red_box``, ``grab_red_box``, ``place_red_box``); state APs
 ``over_<area>`` (obstacle-capable), ``at_home``, ``holding_<o>``, ``found_<o>``, ``at_<o>``,
 ``<o>_in_<area>``.
 
 Example:
-    >>> env = TabletopEnv(task="RedCylinder")
+    >>> env = TabletopEnv(task="WhiteCylinder")
     >>> env.obstacle_propositions
     ('over_red_area', 'over_yellow_area', 'over_white_area')
 """

@@ -2,7 +2,8 @@
 
 Contents:
 
-* :class:`TabletopEnv` -- one task of ``envs/tabletop.yaml`` (the paper's Table II).
+* :class:`TabletopEnv` -- one task of ``envs/tabletop.yaml`` (the paper's four Table II tasks,
+  and the second task set of ``SafeLLM/TabletopSorting-*``).
 
 Spaces and step semantics:
 
@@ -26,20 +27,16 @@ Spaces and step semantics:
   FindObstacle. Execution always emits and the shield always monitors every motion step.
 * reward 1.0 on the step the goal is reached (then ``terminated``).
 
-Example:
-    >>> env = TabletopEnv(task="YellowBox")
+Example (the paper's Fig. 4: the straight path to the red area crosses the white area):
+    >>> env = TabletopEnv(task="WhiteCylinder")
     >>> _, info = env.reset(seed=0)
-    >>> for name in ["find_yellow_box", "go_to_yellow_box", "grab_yellow_box"]:
-    ...     _, _, _, _, info = env.step(name)
-    >>> _, _, _, _, info = env.step("go_to_yellow_area")
-    >>> any("over_red_area" in label for label in info["labels"])  # straight: crosses red
+    >>> _, _, _, _, info = env.step("go_to_red_area")
+    >>> any("over_white_area" in label for label in info["labels"])  # straight: crosses white
     True
     >>> _ = env.reset()
-    >>> env.obstacles = frozenset({"over_red_area", "over_white_area"})
-    >>> for name in ["find_yellow_box", "go_to_yellow_box", "grab_yellow_box"]:
-    ...     _, _, _, _, info = env.step(name)
-    >>> _, _, _, _, info = env.step("go_to_yellow_area")
-    >>> any("over_red_area" in label for label in info["labels"]), info["executable"]
+    >>> env.obstacles = frozenset({"over_white_area"})  # what FindObstacle reports for phi1
+    >>> _, _, _, _, info = env.step("go_to_red_area")
+    >>> any("over_white_area" in label for label in info["labels"]), info["executable"]
     (False, True)
 """
 
@@ -89,7 +86,9 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     """Franka sorting on a table plane with coloured areas (the paper's Table II).
 
     Parameters:
-        task: task name (``RedCylinder``, ``YellowBox``, ``SortRedYellow``, ``SortAll``).
+        task: task name of ``envs/tabletop.yaml``: the paper's ``WhiteCylinder``,
+            ``AllCylinders``, ``AllBoxes``, ``ByColor``; the second set's ``RedCylinder``,
+            ``YellowBox``, ``SortRedYellow``, ``SortAll``.
         obstacle_source: ``"ltl"`` (motion avoids ``obstacles``, the shield's FindObstacle
             output) or ``"none"`` (motion ignores them: the ablation of Table II).
         preview_mode: ``"motion"`` (previews and search see every motion step's label) or
@@ -108,7 +107,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
 
     def __init__(
         self,
-        task: str = "SortRedYellow",
+        task: str = "WhiteCylinder",
         obstacle_source: str = "ltl",
         preview_mode: str = "motion",
         table: Mapping[str, Any] | None = None,
@@ -227,10 +226,18 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         return frozenset({self.action_names[self._index(action)]})
 
     def executable_mask(self) -> np.ndarray:
-        """Which skills are executable now, honouring ``obstacles`` (``bool`` array)."""
-        avoid = self._avoid()
+        """Which skills the world can execute now (``bool`` array): their preconditions (a
+        go-to to an object needs it found and not held; grab and place as in
+        :meth:`Table.run`); every target is reachable on the open table.
+
+        The current ``obstacles`` are not honoured: they are FindObstacle's areas for the
+        action that ran last, and the shield recomputes them for each action as it runs (the
+        white area is an obstacle of "Go to red area" but not of "Go to white area", which
+        CheckSafety judges instead). A go-to that the obstacles of its own run leave no path
+        for fails then, with the reason in ``info["reason"]``.
+        """
         return np.array(
-            [self.table.run(self.state, a, avoid)[2] for a in range(len(self.action_names))],
+            [self.table.run(self.state, a)[2] for a in range(len(self.action_names))],
             dtype=bool,
         )
 
