@@ -3,8 +3,10 @@ description: >
   under Table II; Wang et al., "Ensuring Safety in LLM-Driven Robotics: A Cross-Layer
   Sequence Supervision Mechanism"), restated as the safety properties they mean, so that a
   finite run can violate them. The paper writes each as G(F(psi)); no finite run violates
-  G(F(psi)) (its monitor never says VIOLATED), so each rule here is psi read as "always" or
-  "until", the property the paper's Fig. 4 enforces. They apply to all four tasks.
+  G(F(psi)) (its monitor never says VIOLATED), so each rule here is the property the paper's
+  Fig. 4 enforces: phi1's U becomes W (weak until: a run that never reaches the red area is
+  safe as long as it never goes to the white area either), and phi2 and phi3 become
+  G(a -> X b). They apply to all four tasks.
 
   phi1 = G(F(!Go to white area U Go to red area)) constrains both layers: "Go to white area"
   before the arm has reached the red area is a plan step CheckSafety rejects, and while phi1
@@ -22,8 +24,8 @@ description: >
   go_to_yellow_area" says: the skill right after placing the white cylinder is the go-to to
   the yellow area (its first motion step is the next label). A failed (non-executable) skill
   emits a label without its event AP and therefore counts as "the next skill" too. A run
-  that ends right after a (place of the white cylinder ends the white-cylinder task) has
-  broken nothing: the obligation is still open, not violated.
+  that ends right after a has broken nothing (its obligation is open, not violated): placing
+  the white cylinder ends the white-cylinder task, with no go-to after it.
 obstacles:                       # obstacle-capable AP -> the area it stands for
   over_red_area: red_area
   over_yellow_area: yellow_area
