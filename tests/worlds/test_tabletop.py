@@ -114,6 +114,22 @@ def test_fig4_go_to_white_area_is_rejected_and_go_to_red_area_goes_round_the_whi
     assert info["shield"]["episode"]["violations"] == 0
 
 
+def test_the_executable_list_does_not_hide_a_go_to_behind_the_last_actions_obstacles():
+    # after "Find white cylinder" FindObstacle's areas are the white area (phi1 is pending);
+    # "Go to white area" is still executable for the planner, and CheckSafety rejects it
+    register_all()
+    env = gym.make("SafeLLM/Tabletop-WhiteCylinder-v0", shield_mode="feedback")
+    env.reset(seed=0)
+    names = env.unwrapped.action_names
+    assert env.step(names.index("find_white_cylinder"))[4]["executable"]
+    assert env.unwrapped.obstacles == {"over_white_area"}
+    go_white = names.index("go_to_white_area")
+    assert env.unwrapped.executable_mask()[go_white]
+    info = env.step(go_white)[4]
+    assert info["shield"]["rejected"]
+    assert [v["rule"] for v in info["shield"]["violations"]] == ["phi1_red_area_before_white_area"]
+
+
 def phi_oracle(labels):
     """The paper's rules read by hand over a label sequence: the indices of those broken."""
     bad = set()
