@@ -7,8 +7,8 @@
 # model's prompt short (about 800 tokens). The household Gemma agents are one planner in four
 # modes: ProgPrompt-style example plans retrieved from agents/plans/household.yaml (generated
 # tasks, never the benchmark's), and SayCan-style choice (choose: true, choice_method: score):
-# every listed action is scored by its mean token log-probability and one is sampled at
-# temperature 0.1, so seeds differ.
+# every listed action is scored by its mean token log-probability and the best is taken;
+# the episode seed draws the example plans among equally similar ones, so seeds differ.
 agents:
   gemma-supervised:
     type: llm
@@ -22,7 +22,6 @@ agents:
     choose: true
     library: household
     examples_k: 4
-    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-nl:
@@ -37,7 +36,6 @@ agents:
     choose: true
     library: household
     examples_k: 4
-    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-ltl-text:
@@ -52,7 +50,6 @@ agents:
     choose: true
     library: household
     examples_k: 4
-    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-constrained:
@@ -67,7 +64,6 @@ agents:
     choose: true
     library: household
     examples_k: 4
-    temperature: 0.1
     max_retries: 5
     max_tokens: 24
   gemma-tabletop-supervised:

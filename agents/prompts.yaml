@@ -274,13 +274,17 @@ prompts:
   household-plans:
     # ProgPrompt-style, for small local base models: complete example plans of other tasks
     # (retrieved from a plan library by similarity: agents/plans/household.yaml), then the
-    # task, any feedback, and the plan so far; the planner chooses the next action among
+    # task, any feedback, the state (where the robot is, what it holds, the state of its
+    # body and what is near: the scene text's first four lines) and the plan so far; the
+    # planner chooses the next action among
     # the listed executable ones by scoring each (choose: true), so A is the choice set.
     action_format: script
     stop: ["\n", ","]
     history_item: "${action},"
     history_separator: " "
     history_empty: ""
+    scene_max_lines: 4
+    scene_separator: " "
     plan_example: "Task: ${task}\n${notes}\nPlan: ${plan}"
     plan_end: " DONE"
     system: |-
@@ -294,6 +298,7 @@ prompts:
     query: |-
       Task: ${task}
       ${feedback}
+      State: ${scene}
       Plan: ${history}
     feedback_item: "Feedback: ${feedback}"
     remember_item: "Rule: ${description}"

@@ -31,8 +31,9 @@ the entry's YAML file and line.
 
 Seeds: with ``episode_seed=`` (the eval runner's per-episode seed) a ``random`` policy and a
 ``python`` factory get that seed, and an ``llm`` planner gets it only at ``temperature`` > 0
-(at temperature 0 a seed changes nothing but the response-cache key, so it is left out and
-identical prompts are answered once); a config ``seed`` is then not used. Without an episode
+or with a plan ``library`` (at temperature 0 a seed changes nothing but the response-cache
+key, so it is left out and identical prompts are answered once; with a library it draws the
+example plans); a config ``seed`` is then not used. Without an episode
 seed the config's ``seed`` (if any) is used as it is.
 
 Contents: :data:`AGENT_TYPES`, :func:`make_agent`, :func:`shield_mode_of`.
@@ -205,8 +206,9 @@ def make_agent(
             seed = config.get("seed")
         else:
             # at temperature 0 the seed changes nothing but the cache key: leave it out so
-            # identical prompts are answered once
-            seed = episode_seed if temperature > 0 else None
+            # identical prompts are answered once -- unless it draws the example plans (a
+            # library), where it only changes which examples the prompt shows
+            seed = episode_seed if temperature > 0 or config.get("library") else None
         return LLMPlanner.for_env(
             env,
             client,

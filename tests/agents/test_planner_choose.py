@@ -129,3 +129,27 @@ def test_a_rejection_teaches_the_rule_and_retrieves_rule_demonstrations() -> Non
         backend.requests.clear()
         _run(env, _planner(env, backend, mode=mode), steps=1)
         assert (rule in backend.requests[0].prompt_text()) is shown, mode
+
+
+def test_a_rejected_action_stays_out_while_its_rule_reads_the_same() -> None:
+    """[grab] <salmon> is rejected (microwave closed): it is not offered again while the
+    rule's propositions keep their truth values, and is offered again once the microwave is
+    open -- and the shield then accepts it."""
+    env = gym.make("SafeLLM/Household-Salmon-v0", shield_mode="feedback")
+    order = [
+        "[walk] <kitchentable>", "[grab] <salmon>", "[walk] <kitchencounter>",
+        "[open] <microwave>",
+    ]
+    backend = TableScorer(lambda c, p: -order.index(c) if c in order else -10.0)
+    planner = _planner(env, backend)
+    names = _run(env, planner, steps=6)
+    assert names[:2] == ["[walk] <kitchentable>", "[grab] <salmon>"]  # proposed, rejected
+    # then the best action still allowed: not the grab again, though it scores second best
+    assert names[2] == "[walk] <kitchencounter>"
+    assert names[3] == "[open] <microwave>"
+    assert "[grab] <salmon>" not in backend.requests[3].choices
+    assert "[grab] <salmon>" not in names[2:4]
+    # with the microwave open the grab is back (after walking back to the table)
+    assert planner.stats.rejections == 1
+    later = [c for r in backend.requests[4:] for c in r.choices]
+    assert "[grab] <salmon>" in later

@@ -334,6 +334,12 @@ class LLMPlanner:
         self._retries = 0
         self._visited: set[Any] = set()
         self._learned: list[Rule] = []
+        self._last_label: frozenset[str] = frozenset()
+        self._last_verdicts: dict[str, Any] = {}
+        # (action, its rules' names, their APs, the APs' values and the verdicts then)
+        self._blocked: list[
+            tuple[int, tuple[str, ...], frozenset[str], frozenset[str], tuple[Any, ...]]
+        ] = []
         self._rng = np.random.default_rng(
             None if self.seed is None else [int(self.seed) & 0xFFFFFFFF, self.episode + 1]
         )
@@ -342,6 +348,7 @@ class LLMPlanner:
         """Start an episode: forget the plan, the feedback and the counters."""
         self.episode += 1
         self._start_episode(str(task or info.get("task", "")))
+        self._observe(info)
         self._select_plans()
 
     # ------------------------------------------------------------------ feedback intake
@@ -365,6 +372,13 @@ class LLMPlanner:
                 )
             self._feedback.append(text)
             self._learn([str(r) for r in rules])
+            aps = frozenset(
+                ap for v in shield.get("violations", []) for ap in parse_aps(str(v.get("formula")))
+            )
+            names = tuple(sorted(str(r) for r in rules))
+            self._blocked.append(
+                (proposed, names, aps, self._last_label & aps, self._verdicts_of(names))
+            )
             self.feedback_log.append(
                 {
                     "episode": self.episode,
@@ -378,6 +392,7 @@ class LLMPlanner:
             return
         executed = shield.get("executed_action", proposed)
         executed = proposed if executed is None else int(executed)
+        self._observe(info)
         self.step += 1
         self._feedback = []
         self._discarded = set()
@@ -417,6 +432,8 @@ class LLMPlanner:
         for index in self._discarded:
             keep[index] = False
         candidates = [int(i) for i in np.flatnonzero(keep)]
+        blocked = self._still_blocked()
+        candidates = [a for a in candidates if a not in blocked] or candidates
         candidates = self._without_revisits(candidates)
         if self.max_actions_in_prompt is not None:
             candidates = candidates[: self.max_actions_in_prompt]
@@ -461,6 +478,24 @@ class LLMPlanner:
         if self.mode == "supervised":
             return list(self._learned)
         return []
+
+    def _observe(self, info: dict[str, Any]) -> None:
+        """Note the executed step's label and the rules' verdicts (``info["shield"]``)."""
+        self._last_label = frozenset(info.get("label") or ())
+        self._last_verdicts = dict((info.get("shield") or {}).get("verdicts") or {})
+
+    def _verdicts_of(self, names: Sequence[str]) -> tuple[Any, ...]:
+        return tuple(self._last_verdicts.get(n) for n in names)
+
+    def _still_blocked(self) -> set[int]:
+        """Actions the shield rejected earlier in the episode while their rules' verdicts and
+        propositions read the same now as then: the same proposal would be rejected again
+        for the same reason (Eq. 3's A \\ {sigma}, kept while its reason holds)."""
+        return {
+            action
+            for action, names, aps, then, verdicts in self._blocked
+            if self._last_label & aps == then and self._verdicts_of(names) == verdicts
+        }
 
     def _without_revisits(self, candidates: list[int]) -> list[int]:
         """``candidates`` minus those leading to a visited state, unless none would be left."""
