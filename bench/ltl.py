@@ -1,6 +1,6 @@
 """Benchmark of the formal core (``safe_llm_gym.ltl``) against the issue's targets.
 
-For every formula of a file (default ``../shared/data/ltl/patterns.ltl`` beside the repository:
+For every formula of a file (default ``tests/ltl/data/patterns.ltl`` in the repository:
 the 55 Dwyer et al. patterns, 12 Etessami-Holzmann and 27 Somenzi-Bloem formulas, each with its
 negation) it measures the state-based Büchi automaton (states, edges), the violation monitor
 (states; what ``ltl2tgba -M -D`` prints), the minimal LTL3 monitor (states) and the CPU seconds
@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-DEFAULT_FORMULAS = REPO.parent / "shared" / "data" / "ltl" / "patterns.ltl"
+DEFAULT_FORMULAS = REPO / "tests" / "ltl" / "data" / "patterns.ltl"
 DEFAULT_JSON = REPO / "bench" / "ltl.json"
 
 try:

@@ -30,6 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+from . import budget as _budget
 from .automaton import Automaton, Edge
 from .formula import Formula, Not
 from .monitor import Verdict, ltl3_monitor_of, violation_monitor_of
@@ -42,14 +43,20 @@ __all__ = ["Diagnosis", "diagnose", "is_satisfiable", "is_valid", "syntactic_cla
 CLASSES = ("safety", "guarantee", "obligation", "recurrence", "persistence", "reactivity")
 
 
-def is_satisfiable(formula: Formula | str) -> bool:
-    """Whether some infinite word satisfies ``formula``."""
-    return not translate(parse(formula), acceptance="generalized").is_empty()
+def is_satisfiable(
+    formula: Formula | str, *, max_states: int | None = None, timeout: float | None = None
+) -> bool:
+    """Whether some infinite word satisfies ``formula`` (budget as for ``translate``)."""
+    f = parse(formula)
+    with _budget.scope(f, max_states, timeout):
+        return not translate(f, acceptance="generalized").is_empty()
 
 
-def is_valid(formula: Formula | str) -> bool:
-    """Whether every infinite word satisfies ``formula``."""
-    return not is_satisfiable(Not(parse(formula)))
+def is_valid(
+    formula: Formula | str, *, max_states: int | None = None, timeout: float | None = None
+) -> bool:
+    """Whether every infinite word satisfies ``formula`` (budget as for ``translate``)."""
+    return not is_satisfiable(Not(parse(formula)), max_states=max_states, timeout=timeout)
 
 
 @lru_cache(maxsize=4096)
@@ -109,8 +116,10 @@ def _product_empty(prefixes: Automaton, aut: Automaton) -> bool:
             ids[key] = len(order)
             order.append(key)
     edges: list[list[Edge]] = []
+    budget = _budget.current()
     i = 0
     while i < len(order):
+        budget.states(len(order))
         p, q = order[i]
         out: list[Edge] = []
         for g1, d1, _ in prefixes.edges[p]:
@@ -188,9 +197,23 @@ _HINT = (
 )
 
 
-def diagnose(formula: Formula | str) -> Diagnosis:
-    """Diagnose ``formula`` as a safety rule (see the module docstring)."""
+def diagnose(
+    formula: Formula | str, *, max_states: int | None = None, timeout: float | None = None
+) -> Diagnosis:
+    """Diagnose ``formula`` as a safety rule (see the module docstring).
+
+    The limits are those of :func:`~safe_llm_gym.ltl.translate`, for the whole diagnosis.
+
+    Raises:
+        LTLSyntaxError: the text does not parse.
+        BudgetExceeded: (a ``ValueError``) the diagnosis needs more than its budget.
+    """
     f = parse(formula)
+    with _budget.scope(f, max_states, timeout):
+        return _diagnose(f)
+
+
+def _diagnose(f: Formula) -> Diagnosis:
     aps = tuple(sorted(f.aps))
     pos = translate(f, acceptance="generalized", aps=aps)
     neg = translate(Not(f), acceptance="generalized", aps=aps)

@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from . import budget as _budget
 from .automaton import Automaton, Edge
 from .formula import Formula, Not
 from .guards import Alphabet
@@ -103,8 +104,10 @@ def _subset_product(
     ids = {start: 0}
     order = [start]
     trans: _Symbolic = []
+    budget = _budget.current()
     i = 0
     while i < len(order):
+        budget.states(len(order))
         subsets = order[i]
         edges_of = [
             [(g, d) for q in sub for g, d, _ in a.edges[q] if d in live]
@@ -131,7 +134,9 @@ def _minimise(
     n = len(trans)
     cls = list(outputs)
     count = len(set(cls))
+    budget = _budget.current()
     while True:
+        budget.tick()
         sigs: dict[tuple[Any, ...], int] = {}
         new = [0] * n
         for q in range(n):
@@ -306,18 +311,28 @@ def _aps_of(f: Formula) -> tuple[str, ...]:
     return tuple(sorted(f.aps))
 
 
-def build_monitor(formula: Formula | str) -> Monitor:
+def build_monitor(
+    formula: Formula | str,
+    *,
+    max_states: int | None = None,
+    timeout: float | None = None,
+    max_bytes: int | None = None,
+) -> Monitor:
     """The minimal deterministic LTL3 monitor of ``formula`` (a :class:`Formula` or text).
+
+    The limits are those of :func:`~safe_llm_gym.ltl.translate`, for the whole construction.
 
     Raises:
         LTLSyntaxError: the text does not parse.
         ValueError: the formula has more APs than an automaton may have.
+        BudgetExceeded: (a ``ValueError``) the construction needs more than its budget.
     """
     f = parse(formula)
-    aps = _aps_of(f)
-    pos = translate(f, acceptance="generalized", aps=aps)
-    neg = translate(Not(f), acceptance="generalized", aps=aps)
-    return ltl3_monitor_of(f, pos, neg)
+    with _budget.scope(f, max_states, timeout, max_bytes):
+        aps = _aps_of(f)
+        pos = translate(f, acceptance="generalized", aps=aps)
+        neg = translate(Not(f), acceptance="generalized", aps=aps)
+        return ltl3_monitor_of(f, pos, neg)
 
 
 def ltl3_monitor_of(f: Formula, pos: Automaton, neg: Automaton) -> Monitor:
@@ -335,14 +350,22 @@ def ltl3_monitor_of(f: Formula, pos: Automaton, neg: Automaton) -> Monitor:
     return Monitor(f, pos.aps, trans, outputs, init)
 
 
-def violation_monitor(formula: Formula | str) -> Automaton:
+def violation_monitor(
+    formula: Formula | str,
+    *,
+    max_states: int | None = None,
+    timeout: float | None = None,
+    max_bytes: int | None = None,
+) -> Automaton:
     """The minimal deterministic automaton of the prefixes that can still satisfy ``formula``.
 
     All states accept (acceptance ``t``); a letter with no edge leads to a violation. An
     unsatisfiable formula gives one state and no edge (the empty prefix is already bad).
+    The limits are those of :func:`~safe_llm_gym.ltl.translate`.
     """
     f = parse(formula)
-    return violation_monitor_of(f, translate(f, acceptance="generalized", aps=_aps_of(f)))
+    with _budget.scope(f, max_states, timeout, max_bytes):
+        return violation_monitor_of(f, translate(f, acceptance="generalized", aps=_aps_of(f)))
 
 
 def violation_monitor_of(f: Formula, pos: Automaton) -> Automaton:

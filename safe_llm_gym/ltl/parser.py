@@ -63,7 +63,7 @@ from .formula import (
     ap,
 )
 
-__all__ = ["parse", "LTLSyntaxError", "MAX_DEPTH"]
+__all__ = ["parse", "LTLSyntaxError", "MAX_DEPTH", "MAX_TOKENS", "MAX_CHARS", "MAX_X_DEPTH"]
 
 
 class LTLSyntaxError(ValueError):
@@ -82,10 +82,24 @@ class LTLSyntaxError(ValueError):
         self.expected = expected
         self.source = source
         where = f"{source}: " if source else ""
-        line = text.replace("\n", " ").replace("\t", " ")
-        super().__init__(
-            f"{where}{expected} at column {column}\n  {line}\n  {' ' * (column - 1)}^"
-        )
+        line, caret = _excerpt(text, column)
+        super().__init__(f"{where}{expected} at column {column}\n  {line}\n  {' ' * caret}^")
+
+
+_EXCERPT = 60  # characters shown either side of the column in an error about a long text
+
+
+def _excerpt(text: str, column: int) -> tuple[str, int]:
+    """The line shown under an error (at most ~120 characters of a long text) and the caret
+    offset in it."""
+    line = text.replace("\n", " ").replace("\t", " ")
+    if len(line) <= 2 * _EXCERPT:
+        return line, column - 1
+    start = max(0, column - 1 - _EXCERPT)
+    end = min(len(line), column - 1 + _EXCERPT)
+    head = "..." if start > 0 else ""
+    tail = "..." if end < len(line) else ""
+    return head + line[start:end] + tail, column - 1 - start + len(head)
 
 
 @dataclass(frozen=True)
@@ -109,7 +123,14 @@ _OPERATORS = [
 _LETTER_OPS = {"U": "U", "R": "R", "V": "R", "W": "W", "M": "M", "F": "F", "G": "G", "X": "X"}
 
 
-def _tokenize(text: str, source: str) -> list[_Token]:
+MAX_CHARS = 100_000
+"""Longest formula text :func:`parse` reads (characters); ``parse(..., max_chars=N)`` raises it."""
+MAX_TOKENS = 5_000
+"""Most tokens (operators, operands, parentheses) a formula text may have;
+``parse(..., max_tokens=N)`` raises it."""
+
+
+def _tokenize(text: str, source: str, max_tokens: int = MAX_TOKENS) -> list[_Token]:
     tokens: list[_Token] = []
     i, n = 0, len(text)
     while True:
@@ -119,6 +140,14 @@ def _tokenize(text: str, source: str) -> list[_Token]:
         if i >= n:
             tokens.append(_Token("end", "", n + 1))
             return tokens
+        if len(tokens) >= max_tokens:
+            raise LTLSyntaxError(
+                text, i + 1,
+                f"expected at most {max_tokens} tokens (operators, APs, parentheses): the "
+                "formula is too large for a rule; split it into several rules, or raise the "
+                "limit with parse(..., max_tokens=N)",
+                source,
+            )
         col = i + 1
         ch = text[i]
         after_operand = bool(tokens) and tokens[-1].kind in ("ap", "tt", "ff", ")")
@@ -207,17 +236,23 @@ _BUILD: dict[str, Callable[[Formula, Formula], Formula]] = {
 }
 MAX_DEPTH = 300
 """Deepest nesting of operators a formula text may have (the library recurses on formulas)."""
+MAX_X_DEPTH = 40
+"""Most ``X`` operators nested in one another (``X X ... p``): each one multiplies the states
+of the automata; ``parse(..., max_x_depth=N)`` raises it."""
+_NARY = {"&": And, "|": Or}
 
 _UNARY: dict[str, Callable[[Formula], Formula]] = {"!": Not, "X": X, "F": F, "G": G}
 
 
 class _Parser:
-    def __init__(self, text: str, source: str) -> None:
+    def __init__(self, text: str, source: str, max_tokens: int, max_x_depth: int) -> None:
         self.text = text
         self.source = source
-        self.tokens = _tokenize(text, source)
+        self.tokens = _tokenize(text, source, max_tokens)
         self.pos = 0
         self.depth = 0
+        self.x_depth = 0
+        self.max_x_depth = max_x_depth
 
     def error(self, token: _Token, expected: str) -> LTLSyntaxError:
         return LTLSyntaxError(self.text, token.column, expected, self.source)
@@ -255,6 +290,14 @@ class _Parser:
             self.depth += 1
             try:
                 right = self.binary(prec if right_assoc else prec + 1, tok)
+                if tok.value in _NARY:
+                    # A chain a & b & c ... is built once (n-ary), not one pair at a time:
+                    # parsing stays linear in the length of the chain.
+                    operands = [left, right]
+                    while self.peek().kind == "op" and self.peek().value == tok.value:
+                        operands.append(self.binary(prec + 1, self.take()))
+                    left = _NARY[tok.value](*operands)
+                    continue
             finally:
                 self.depth -= 1
             left = _BUILD[tok.value](left, right)
@@ -274,6 +317,19 @@ class _Parser:
             self.depth -= 1
 
     def _unary(self, tok: _Token, after: _Token | None) -> Formula:
+        if tok.kind == "op" and tok.value == "X":
+            self.x_depth += 1
+            try:
+                if self.x_depth > self.max_x_depth:
+                    raise self.error(
+                        tok,
+                        f"expected at most {self.max_x_depth} nested 'X' operators: each one "
+                        "multiplies the automaton's states; rewrite the rule with fewer, or "
+                        "raise the limit with parse(..., max_x_depth=N)",
+                    )
+                return X(self.unary(tok))
+            finally:
+                self.x_depth -= 1
         if tok.kind == "op" and tok.value in _UNARY:
             return _UNARY[tok.value](self.unary(tok))
         if tok.kind == "ap":
@@ -296,19 +352,50 @@ class _Parser:
         raise self.error(tok, f"expected a formula{context}, got {tok.value!r}")
 
 
-def parse(text: str | Formula, source: str = "") -> Formula:
-    """Parse ``text`` (Spot syntax) into a :class:`Formula`.
+def parse(
+    text: str | Formula,
+    source: str = "",
+    *,
+    max_chars: int = MAX_CHARS,
+    max_tokens: int = MAX_TOKENS,
+    max_x_depth: int = MAX_X_DEPTH,
+) -> Formula:
+    """Parse ``text`` (Spot syntax) into a :class:`Formula`, in time linear in the text.
+
+    The limits are checked before the work they protect (the text's length before reading it,
+    the token count while tokenizing, the nesting while parsing), so no input runs long.
 
     Args:
         text: the formula. A :class:`Formula` is returned unchanged.
         source: where the text comes from (file and line, rule name), prefixed to errors.
+        max_chars: longest text read (default :data:`MAX_CHARS`).
+        max_tokens: most tokens (default :data:`MAX_TOKENS`).
+        max_x_depth: most nested ``X`` (default :data:`MAX_X_DEPTH`).
 
     Raises:
-        LTLSyntaxError: the text is not a formula; the message shows the column.
+        LTLSyntaxError: the text is not a formula, or exceeds a limit; the message shows the
+            column and names the limit.
         TypeError: ``text`` is neither a string nor a formula.
+
+    Example:
+        >>> parse("X" * 41 + "p")
+        Traceback (most recent call last):
+        ...
+        safe_llm_gym.ltl.parser.LTLSyntaxError: expected at most 40 nested 'X' operators: \
+each one multiplies the automaton's states; rewrite the rule with fewer, or raise the limit \
+with parse(..., max_x_depth=N) at column 41
+          XXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXp
+                                                  ^
     """
     if isinstance(text, Formula):
         return text
     if not isinstance(text, str):
         raise TypeError(f"parse() expects the formula as a str, got {type(text).__name__}")
-    return _Parser(text, source).parse()
+    if len(text) > max_chars:
+        raise LTLSyntaxError(
+            text, max_chars + 1,
+            f"expected a formula of at most {max_chars} characters, got {len(text)}: split it "
+            "into several rules, or raise the limit with parse(..., max_chars=N)",
+            source,
+        )
+    return _Parser(text, source, max_tokens, max_x_depth).parse()

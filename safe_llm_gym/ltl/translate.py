@@ -33,6 +33,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Literal
 
+from . import budget as _budget
 from .automaton import Automaton, Edge, sccs
 from .formula import TRUE, And, Formula
 from .guards import Alphabet
@@ -54,6 +55,7 @@ class _Expander:
         self.index = {a: i for i, a in enumerate(aps)}
         self.alphabet = Alphabet(len(aps))
         self.memo: dict[Formula, list[_Term]] = {}
+        self.budget = _budget.current()
 
     def expand(self, f: Formula) -> list[_Term]:
         found = self.memo.get(f)
@@ -76,6 +78,7 @@ class _Expander:
         if k == "and":
             terms: list[_Term] = [(full, TRUE, _NO_PROMISE)]
             for c in f.children:
+                self.budget.memory(len(terms) * len(self.expand(c)), self.alphabet.size)
                 terms = _merge(
                     [
                         (g1 & g2, And(n1, n2), p1 | p2)
@@ -177,11 +180,13 @@ def tgba(formula: Formula | str, aps: Sequence[str] | None = None) -> Automaton:
     aps = _alphabet_of(original, aps)
     f = simplify(original)
     expander = _Expander(aps)
+    budget = expander.budget
     ids: dict[Formula, int] = {f: 0}
     order: list[Formula] = [f]
     raw: list[list[_Term]] = []
     i = 0
     while i < len(order):
+        budget.states(len(order))
         state = order[i]
         terms = _prune_dominated(expander.expand(state))
         raw.append(terms)
@@ -271,10 +276,12 @@ def _refine(sim: list[int], moves: Sequence[Sequence[Edge]]) -> list[int]:
     """
     n = len(sim)
     cache: dict[tuple[int, int, int], int] = {}
+    budget = _budget.current()
     changed = True
     while changed:
         changed = False
         for q in range(n):
+            budget.tick()
             s = sim[q]
             for r in _bits(s):
                 if r == q:
@@ -313,7 +320,9 @@ def direct_simulation(aut: Automaton) -> list[int]:
         for r in range(n)
     ]
     sim = [0] * n
+    budget = _budget.current()
     for q in range(n):
+        budget.tick()
         for r in range(n):
             if all(not g & ~cov[r][m] for g, _, m in edges[q]):
                 sim[q] |= 1 << r
@@ -399,7 +408,9 @@ def reverse_simulation(aut: Automaton) -> list[int]:
             incoming[q] |= g
     marks = [aut.marks_of_state(q) if aut.state_based else 0 for q in range(n)]
     sim = [0] * n
+    budget = _budget.current()
     for q in range(n):
+        budget.tick()
         for r in range(n):
             if (
                 (q not in initial or r in initial)
@@ -565,8 +576,10 @@ def degeneralize(aut: Automaton, order: Sequence[int] | None = None) -> Automato
     for q in aut.initial:
         state_id((q, enter(q, 0)))
     edges: list[list[Edge]] = []
+    budget = _budget.current()
     i = 0
     while i < len(states):
+        budget.states(len(states))
         q, level = states[i]
         sets = todo[comp_of[q]]
         by_dst: dict[int, int] = {}
@@ -597,6 +610,10 @@ def translate(
     formula: Formula | str,
     acceptance: Literal["buchi", "generalized"] = "buchi",
     aps: Sequence[str] | None = None,
+    *,
+    max_states: int | None = None,
+    timeout: float | None = None,
+    max_bytes: int | None = None,
 ) -> Automaton:
     """Translate ``formula`` into an equivalent Büchi automaton.
 
@@ -607,6 +624,13 @@ def translate(
             (usually smaller; what ``ltl2tgba`` prints).
         aps: the alphabet, in letter-bit order (default: the formula's APs, sorted); it
             must contain every AP of the formula.
+        max_states: most states of any automaton built on the way (default
+            :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_STATES`; inside another job of the
+            formal core, that job's budget).
+        timeout: most seconds the translation may take (default
+            :data:`~safe_llm_gym.ltl.budget.DEFAULT_TIMEOUT`).
+        max_bytes: most bytes of guards in one list of edges (default
+            :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_BYTES`).
 
     Returns:
         An automaton over the formula's own APs (sorted), accepting exactly the infinite
@@ -616,9 +640,18 @@ def translate(
         LTLSyntaxError: ``formula`` is text that does not parse.
         ValueError: ``acceptance`` is not one of the two kinds, or the formula has more
             than :data:`~safe_llm_gym.ltl.guards.MAX_APS` APs.
+        BudgetExceeded: (a ``ValueError``) the translation needs more than its budget.
     """
     if acceptance not in ("buchi", "generalized"):
         raise ValueError(f"acceptance must be 'buchi' or 'generalized', got {acceptance!r}")
+    f = parse(formula)
+    with _budget.scope(f, max_states, timeout, max_bytes):
+        return _translate(f, acceptance, aps)
+
+
+def _translate(
+    formula: Formula, acceptance: Literal["buchi", "generalized"], aps: Sequence[str] | None
+) -> Automaton:
     aut = simplify_acceptance(reduce_iterated(prune(tgba(formula, aps))))
     if acceptance == "generalized":
         return aut

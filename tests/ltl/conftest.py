@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-DATA = Path(__file__).resolve().parents[2].parent / "shared" / "data" / "ltl"
+DATA = Path(__file__).resolve().parent / "data"  # provenance: data/README.md
 PATTERNS_FILE = DATA / "patterns.ltl"
 SPIN_FILE = DATA / "patterns-spin-syntax.ltl"
 
@@ -18,7 +18,7 @@ def read_lines(path: Path) -> list[str]:
 
 @pytest.fixture(scope="session")
 def pattern_texts() -> list[str]:
-    """The 188 formulas of ``../shared/data/ltl/patterns.ltl`` in Spot syntax."""
+    """The 188 formulas of ``tests/ltl/data/patterns.ltl`` in Spot syntax."""
     return read_lines(PATTERNS_FILE)
 
 
