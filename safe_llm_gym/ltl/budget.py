@@ -39,7 +39,8 @@ __all__ = [
 DEFAULT_MAX_STATES = 4096
 """Most states any automaton built during one job may have (tableau, product, monitor)."""
 DEFAULT_TIMEOUT = 5.0
-"""Most seconds (wall clock) one job may take."""
+"""Most seconds one job may take, counted as CPU time of the thread doing it
+(``time.thread_time``): a loaded machine slows a job down but does not make it fail."""
 DEFAULT_MAX_BYTES = 256 * 2**20
 """Most bytes of edge guards one list of edges may hold (a guard over ``k`` APs is
 ``2**k`` bits, 128 KiB at 20 APs)."""
@@ -72,7 +73,7 @@ class Budget:
     Args:
         formula: the formula being worked on (named in errors).
         max_states: most states of any automaton built.
-        timeout: most seconds of wall clock from now.
+        timeout: most CPU seconds (of this thread) from now.
         max_bytes: most bytes of guards in one list of edges.
 
     Raises:
@@ -103,7 +104,7 @@ class Budget:
         self.max_states = max_states
         self.timeout = float(timeout)
         self.max_bytes = max_bytes
-        self.deadline = time.monotonic() + self.timeout
+        self.deadline = time.thread_time() + self.timeout
 
     def states(self, n: int) -> None:
         """Check that an automaton may have ``n`` states (and the clock)."""
@@ -117,10 +118,10 @@ class Budget:
 
     def tick(self) -> None:
         """Check the clock."""
-        if time.monotonic() > self.deadline:
+        if time.thread_time() > self.deadline:
             raise BudgetExceeded(
                 "timeout", self.timeout, self.formula,
-                f"took longer than timeout={self.timeout:g} s", "--timeout SECONDS",
+                f"took longer than timeout={self.timeout:g} CPU seconds", "--timeout SECONDS",
             )
 
     def memory(self, n_guards: int, guard_bits: int) -> None:

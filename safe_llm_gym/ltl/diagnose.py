@@ -32,6 +32,7 @@ from functools import lru_cache
 
 from . import budget as _budget
 from .automaton import Automaton, Edge
+from .compose import components
 from .formula import Formula, Not
 from .monitor import Verdict, ltl3_monitor_of, violation_monitor_of
 from .parser import parse
@@ -46,10 +47,16 @@ CLASSES = ("safety", "guarantee", "obligation", "recurrence", "persistence", "re
 def is_satisfiable(
     formula: Formula | str, *, max_states: int | None = None, timeout: float | None = None
 ) -> bool:
-    """Whether some infinite word satisfies ``formula`` (budget as for ``translate``)."""
+    """Whether some infinite word satisfies ``formula`` (budget as for ``translate``).
+
+    A conjunction of groups over disjoint APs is satisfiable iff every group is, so each
+    group is translated on its own (:func:`~safe_llm_gym.ltl.compose.components`).
+    """
     f = parse(formula)
     with _budget.scope(f, max_states, timeout):
-        return not translate(f, acceptance="generalized").is_empty()
+        return all(
+            not translate(part, acceptance="generalized").is_empty() for part in components(f)
+        )
 
 
 def is_valid(
@@ -198,11 +205,20 @@ _HINT = (
 
 
 def diagnose(
-    formula: Formula | str, *, max_states: int | None = None, timeout: float | None = None
+    formula: Formula | str,
+    *,
+    max_states: int | None = None,
+    timeout: float | None = None,
+    compositional: bool = True,
 ) -> Diagnosis:
     """Diagnose ``formula`` as a safety rule (see the module docstring).
 
     The limits are those of :func:`~safe_llm_gym.ltl.translate`, for the whole diagnosis.
+    With ``compositional`` (the default) a top-level conjunction of groups over disjoint APs
+    is diagnosed from the groups' own diagnoses, exactly: over disjoint APs the conjunction
+    is satisfiable (valid) iff every group is, can be violated iff some group can, can be
+    satisfied iff every group can, and -- when satisfiable -- is a safety (guarantee)
+    property iff every group is. ``False`` translates the whole formula.
 
     Raises:
         LTLSyntaxError: the text does not parse.
@@ -210,7 +226,10 @@ def diagnose(
     """
     f = parse(formula)
     with _budget.scope(f, max_states, timeout):
-        return _diagnose(f)
+        parts = components(f) if compositional else [f]
+        if len(parts) == 1:
+            return _diagnose(f)
+        return _compose([_diagnose(p) for p in parts], f)
 
 
 def _diagnose(f: Formula) -> Diagnosis:
@@ -220,12 +239,34 @@ def _diagnose(f: Formula) -> Diagnosis:
     satisfiable = not pos.is_empty()
     valid = neg.is_empty()
     verdicts = ltl3_monitor_of(f, pos, neg).reachable_verdicts()
-    can_be_violated = Verdict.VIOLATED in verdicts
-    can_be_satisfied = Verdict.SATISFIED in verdicts
+    return _diagnosis(
+        f, satisfiable, valid, Verdict.VIOLATED in verdicts, Verdict.SATISFIED in verdicts,
+        _is_safety(f, pos, neg), _is_safety(Not(f), neg, pos),
+    )
+
+
+def _compose(parts: list[Diagnosis], f: Formula) -> Diagnosis:
+    """The diagnosis of ``f``, the conjunction of groups over disjoint APs diagnosed as
+    ``parts`` (see :func:`diagnose` for why each line is exact)."""
+    satisfiable = all(d.satisfiable for d in parts)
+    if not satisfiable:  # the monitor is one VIOLATED state; false is safety and guarantee
+        return _diagnosis(f, False, False, True, False, True, True)
+    return _diagnosis(
+        f, True, all(d.valid for d in parts),
+        any(d.can_be_violated for d in parts), all(d.can_be_satisfied for d in parts),
+        all("safety" in d.classes for d in parts), all("guarantee" in d.classes for d in parts),
+    )
+
+
+def _diagnosis(
+    f: Formula, satisfiable: bool, valid: bool, can_be_violated: bool,
+    can_be_satisfied: bool, safety: bool, guarantee: bool,
+) -> Diagnosis:
+    """The :class:`Diagnosis` of ``f`` from its semantic flags (classes and messages)."""
     classes = set(syntactic_classes(f))
-    if _is_safety(f, pos, neg):
+    if safety:
         classes |= {"safety", "obligation", "recurrence", "persistence"}
-    if _is_safety(Not(f), neg, pos):
+    if guarantee:
         classes |= {"guarantee", "obligation", "recurrence", "persistence"}
     messages: list[tuple[str, str]] = []
     text = str(f)

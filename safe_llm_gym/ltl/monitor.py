@@ -317,10 +317,15 @@ def build_monitor(
     max_states: int | None = None,
     timeout: float | None = None,
     max_bytes: int | None = None,
+    compositional: bool = True,
 ) -> Monitor:
     """The minimal deterministic LTL3 monitor of ``formula`` (a :class:`Formula` or text).
 
     The limits are those of :func:`~safe_llm_gym.ltl.translate`, for the whole construction.
+    With ``compositional`` (the default) a top-level conjunction whose conjuncts fall into
+    groups over disjoint APs gets the product of the groups' monitors
+    (:mod:`~safe_llm_gym.ltl.compose`; the same minimal monitor, without the automata of the
+    whole formula); ``False`` always translates the whole formula.
 
     Raises:
         LTLSyntaxError: the text does not parse.
@@ -329,6 +334,14 @@ def build_monitor(
     """
     f = parse(formula)
     with _budget.scope(f, max_states, timeout, max_bytes):
+        if compositional:
+            from .compose import components, product_monitor
+
+            parts = components(f)
+            if len(parts) > 1:
+                return product_monitor(
+                    f, [build_monitor(p, compositional=False) for p in parts]
+                )
         aps = _aps_of(f)
         pos = translate(f, acceptance="generalized", aps=aps)
         neg = translate(Not(f), acceptance="generalized", aps=aps)
