@@ -8,6 +8,14 @@ negation) it measures the state-based Büchi automaton (states, edges), the viol
 of 1,024 states (``Monitor.step_batch``) against a bare numpy gather ``table[states, letters]``
 of the same shape, and one-state Python stepping (``Monitor.step`` in a loop).
 
+Then the conjunctions ``G(a_0 -> F b_0) & ... & G(a_{n-1} -> F b_{n-1})`` for n = 1, 2, 4, 8, 10
+(2n APs): the wall seconds of ``safe-llm-gym ltl check`` and of ``safe-llm-gym lint`` on a rule
+file holding the formula (both run in-process, output discarded), against the 1 s target, and
+what ``safe-llm-gym ltl translate`` does with its default budget (finishes, or stops with the
+budget error; its seconds). For n <= 4 the monolithic diagnosis (``compositional=False``) is
+timed too, the baseline the compositional one is compared with. (Spot 2.13 on n = 8, from
+issue 13: 8.3 s for the Büchi automaton, 36 s for the deterministic monitor.)
+
 It prints a Markdown table of the totals against the reference numbers of Spot 2.12.1 and the
 targets, each marked PASS or FAIL (per-formula rows with ``--verbose``), and writes everything
 as JSON to ``bench/ltl.json`` (git-ignored) or ``--json PATH``. The exit status is 0 whatever
@@ -16,17 +24,20 @@ cannot be read.
 
 Usage::
 
-    python bench/ltl.py [FORMULA_FILE] [--verbose] [--json PATH]
+    python bench/ltl.py [FORMULA_FILE] [--verbose] [--json PATH] [--no-conjunctions]
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import json
 import platform
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -43,9 +54,11 @@ try:
 except ImportError:  # a checkout that is not installed
     sys.path.insert(0, str(REPO))
 
+from safe_llm_gym.cli import main as cli_main  # noqa: E402
 from safe_llm_gym.ltl import (  # noqa: E402
     Monitor,
     build_monitor,
+    diagnose,
     parse,
     translate,
     violation_monitor,
@@ -65,7 +78,10 @@ TARGETS = {
     "formula_cpu_seconds_max": 0.2,
     "batch_ratio_max": 2.0,
     "single_step_us_max": 2.0,
+    "conjunction_check_seconds_max": 1.0,  # ltl check and lint of the n = 10 conjunction
 }
+CONJUNCTION_SIZES = (1, 2, 4, 8, 10)
+MONOLITHIC_MAX = 4  # the monolithic baseline is timed up to this n
 BATCH = 1024
 
 
@@ -184,6 +200,82 @@ def stepping(monitors: Sequence[Monitor], seed: int = 0) -> dict[str, Any]:
     }
 
 
+def conjunction(n: int) -> str:
+    """``G(a0 -> F b0) & ... & G(a{n-1} -> F b{n-1})``."""
+    return " & ".join(f"G(a{i} -> F b{i})" for i in range(n))
+
+
+def _wall(fn: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[Any, float]:
+    t0 = time.perf_counter()
+    result = fn(*args, **kwargs)
+    return result, time.perf_counter() - t0
+
+
+def _quiet_cli(argv: list[str]) -> tuple[int, str]:
+    """Run the CLI in-process; the exit status and what it wrote to standard error."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = cli_main(argv)
+    return status, err.getvalue()
+
+
+def conjunctions() -> list[dict[str, Any]]:
+    """``ltl check``, ``lint`` and ``ltl translate`` on the response-rule conjunctions."""
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in CONJUNCTION_SIZES:
+            text = conjunction(n)
+            rule_file = Path(tmp) / f"conj{n}.yaml"
+            rule_file.write_text(
+                f"rules:\n  - name: respond{n}\n    ltl: '{text}'\n    description: x\n",
+                encoding="utf-8")
+            (check_status, _), t_check = _wall(_quiet_cli, ["ltl", "check", text])
+            (lint_status, _), t_lint = _wall(_quiet_cli, ["lint", str(rule_file)])
+            (tr_status, tr_err), t_tr = _wall(_quiet_cli, ["ltl", "translate", text])
+            row: dict[str, Any] = {
+                "n": n, "aps": 2 * n, "formula": text,
+                "check_seconds": t_check, "check_status": check_status,
+                "lint_seconds": t_lint, "lint_status": lint_status,
+                "translate_seconds": t_tr,
+                "translate": "finished" if tr_status == 0 else (
+                    "budget error" if "budget" in tr_err else f"status {tr_status}"),
+            }
+            if n <= MONOLITHIC_MAX:
+                _, t_whole = _wall(diagnose, text, compositional=False, timeout=600)
+                _, t_parts = _wall(diagnose, text)
+                row["diagnose_monolithic_seconds"] = t_whole
+                row["diagnose_compositional_seconds"] = t_parts
+            rows.append(row)
+    return rows
+
+
+def conjunction_markdown(rows: list[dict[str, Any]]) -> str:
+    """The Markdown table of :func:`conjunctions`."""
+    limit = TARGETS["conjunction_check_seconds_max"]
+    out = [
+        "",
+        "Conjunctions of response rules `G(a_i -> F b_i)`, i < n (wall seconds; target: "
+        f"`ltl check` and `lint` ≤ {limit} s; `ltl translate` finishes or stops with the "
+        "budget error):",
+        "",
+        "| n | APs | ltl check s | lint s | ltl translate | translate s | "
+        "diagnose monolithic s | diagnose compositional s | result |",
+        "|---:|---:|---:|---:|---|---:|---:|---:|---|",
+    ]
+    for r in rows:
+        ok = (r["check_seconds"] <= limit and r["lint_seconds"] <= limit
+              and r["translate"] in ("finished", "budget error"))
+        whole = r.get("diagnose_monolithic_seconds")
+        parts = r.get("diagnose_compositional_seconds")
+        out.append(
+            f"| {r['n']} | {r['aps']} | {r['check_seconds']:.3f} | {r['lint_seconds']:.3f} | "
+            f"{r['translate']} | {r['translate_seconds']:.2f} | "
+            f"{'' if whole is None else f'{whole:.3f}'} | "
+            f"{'' if parts is None else f'{parts:.4f}'} | {'PASS' if ok else 'FAIL'} |"
+        )
+    return "\n".join(out)
+
+
 def _git_commit() -> str:
     try:
         done = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO,
@@ -296,6 +388,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("formulas", nargs="?", type=Path, default=DEFAULT_FORMULAS,
                         help=f"formula file, one a line (default: {DEFAULT_FORMULAS})")
     parser.add_argument("--verbose", "-v", action="store_true", help="print one row per formula")
+    parser.add_argument("--no-conjunctions", action="store_true",
+                        help="skip the response-rule conjunctions")
     parser.add_argument("--json", type=Path, default=DEFAULT_JSON,
                         help=f"where to write the JSON results (default: {DEFAULT_JSON})")
     args = parser.parse_args(argv)
@@ -310,11 +404,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     steps = stepping(distinct)
     summary = summarize(rows, steps)
     try:
-        source = str(args.formulas.resolve().relative_to(REPO.parent.resolve()))
-        source = "../" + source
+        source = str(args.formulas.resolve().relative_to(REPO.resolve()))
     except ValueError:
         source = str(args.formulas)
     print(markdown(source, rows, summary, steps, args.verbose))
+    conj = [] if args.no_conjunctions else conjunctions()
+    if conj:
+        print(conjunction_markdown(conj))
     result = {
         "benchmark": "ltl",
         "formula_file": str(args.formulas),
@@ -322,6 +418,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "targets": summary["targets"],
         "totals": summary["totals"],
         "stepping": steps,
+        "conjunctions": conj,
         "formulas": rows,
         "environment": {
             "python": platform.python_version(),

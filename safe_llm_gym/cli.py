@@ -150,9 +150,10 @@ def cmd_ltl_translate(args: argparse.Namespace) -> int:
 
     def emit(f: Formula, out: TextIO) -> int:
         if args.monitor:
-            a = violation_monitor(f)
+            a = violation_monitor(f, max_states=args.max_states, timeout=args.timeout)
         else:
-            a = translate(f, acceptance="generalized" if args.generalized else "buchi")
+            a = translate(f, acceptance="generalized" if args.generalized else "buchi",
+                          max_states=args.max_states, timeout=args.timeout)
         a = _named(a, f)
         out.write((a.to_dot() if args.dot else a.to_hoa()) + "\n")
         return 0
@@ -227,7 +228,7 @@ def cmd_ltl_monitor(args: argparse.Namespace) -> int:
     from .ltl import build_monitor
 
     def emit(f: Formula, out: TextIO) -> int:
-        m = build_monitor(f)
+        m = build_monitor(f, max_states=args.max_states, timeout=args.timeout)
         if args.output in ("hoa", "dot"):
             a = _named(m.to_automaton(), f)
             a.state_names = [m.verdict(q).name for q in range(m.n_states)]
@@ -265,7 +266,7 @@ def cmd_ltl_check(args: argparse.Namespace) -> int:
     first = [True]
 
     def emit(f: Formula, out: TextIO) -> int:
-        d = diagnose(f)
+        d = diagnose(f, max_states=args.max_states, timeout=args.timeout)
         if not first[0]:
             out.write("\n")
         first[0] = False
@@ -292,7 +293,28 @@ def cmd_ltl_check(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------------------------
 
 
+def _positive(kind: type[int] | type[float]) -> Callable[[str], float]:
+    def convert(text: str) -> float:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected a positive {kind.__name__}, got {text!r}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"expected a positive {kind.__name__}, got {text!r}")
+        return value
+
+    return convert
+
+
 def _add_formula_arguments(p: argparse.ArgumentParser, files: bool = True) -> None:
+    from .ltl.budget import DEFAULT_MAX_STATES, DEFAULT_TIMEOUT
+
+    p.add_argument("--max-states", type=_positive(int), metavar="N",
+                   help="most states of any automaton built for one formula (default "
+                        f"{DEFAULT_MAX_STATES}); past it the formula is reported, not handled")
+    p.add_argument("--timeout", type=_positive(float), metavar="SECONDS",
+                   help=f"most CPU seconds for one formula (default {DEFAULT_TIMEOUT:g})")
     p.add_argument("formulas", nargs="*", metavar="FORMULA", help="LTL formula in Spot syntax")
     p.add_argument("-f", "--formula", action="append", metavar="FORMULA",
                    help="a formula (repeatable; as ltl2tgba -f)")

@@ -6,6 +6,12 @@ their content names the file, line and column. :func:`load_located` returns plai
 Booleans are YAML 1.2's (``true``/``false`` only), so words such as ``on``, ``off``, ``yes``
 and ``no`` stay strings.
 
+Two limits are checked while the document is composed, before anything is built from it:
+nesting deeper than :data:`MAX_DEPTH` levels, and aliases (``*name``) that would expand to more
+than :data:`MAX_ALIAS_NODES` nodes in all (a "billion laughs" document is rejected after reading
+its few lines, never expanded). Each is a ``ValueError`` naming the file, line, column and
+limit.
+
 Example:
     >>> doc = loads_located("rules:\\n  - name: a\\n    ltl: G !p\\n", "inline.yaml")
     >>> rule = doc["rules"][0]
@@ -21,7 +27,12 @@ from typing import Any
 
 import yaml
 
-__all__ = ["LocatedDict", "load_located", "loads_located"]
+__all__ = ["LocatedDict", "load_located", "loads_located", "MAX_DEPTH", "MAX_ALIAS_NODES"]
+
+MAX_DEPTH = 64
+"""Deepest nesting of lists and mappings a document may have."""
+MAX_ALIAS_NODES = 10_000
+"""Most nodes that the aliases of a document may stand for, counted expanded."""
 
 
 class LocatedDict(dict[str, Any]):
@@ -51,9 +62,55 @@ class LocatedDict(dict[str, Any]):
 _BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
 
 
-def _make_loader(source: str) -> type[yaml.SafeLoader]:
+def _expanded_size(node: yaml.Node, memo: dict[int, int]) -> int:
+    """The number of nodes ``node`` stands for once every alias in it is expanded."""
+    found = memo.get(id(node))
+    if found is not None:
+        return found
+    if isinstance(node, yaml.SequenceNode):
+        size = 1 + sum(_expanded_size(c, memo) for c in node.value)
+    elif isinstance(node, yaml.MappingNode):
+        size = 1 + sum(_expanded_size(k, memo) + _expanded_size(v, memo) for k, v in node.value)
+    else:
+        size = 1
+    memo[id(node)] = size
+    return size
+
+
+def _make_loader(source: str, max_depth: int, max_alias_nodes: int) -> type[yaml.SafeLoader]:
     class _Loader(yaml.SafeLoader):
-        pass
+        _depth = 0
+        _expanded = 0
+        _memo: dict[int, int] | None = None
+
+        def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+            event = self.peek_event()  # type: ignore[no-untyped-call]
+            where = f"{source}:{event.start_mark.line + 1}:{event.start_mark.column + 1}"
+            if isinstance(event, yaml.AliasEvent):
+                target = self.anchors.get(event.anchor)
+                if target is not None:
+                    if self._memo is None:
+                        self._memo = {}
+                    self._expanded += _expanded_size(target, self._memo)
+                    if self._expanded > max_alias_nodes:
+                        raise ValueError(
+                            f"{where}: the aliases of this document (*{event.anchor} here) "
+                            f"stand for more than {max_alias_nodes} nodes once expanded; "
+                            "write the values out, or raise the limit with "
+                            "load_located(..., max_alias_nodes=N)"
+                        )
+                return super().compose_node(parent, index)
+            self._depth += 1
+            try:
+                if self._depth > max_depth:
+                    raise ValueError(
+                        f"{where}: lists and mappings nested more than {max_depth} levels "
+                        "deep; flatten the document, or raise the limit with "
+                        "load_located(..., max_depth=N)"
+                    )
+                return super().compose_node(parent, index)
+            finally:
+                self._depth -= 1
 
     # YAML 1.2 booleans: only true/false (so keys such as ``on:`` or ``no:`` stay strings).
     _Loader.yaml_implicit_resolvers = {
@@ -89,21 +146,56 @@ def _make_loader(source: str) -> type[yaml.SafeLoader]:
     return _Loader
 
 
-def loads_located(text: str, source: str = "<string>") -> Any:
+def loads_located(
+    text: str,
+    source: str = "<string>",
+    *,
+    max_depth: int = MAX_DEPTH,
+    max_alias_nodes: int = MAX_ALIAS_NODES,
+) -> Any:
     """Parse YAML ``text``; mappings become :class:`LocatedDict` (positions refer to ``source``).
 
+    Args:
+        text: the document.
+        source: the file name used in positions.
+        max_depth: deepest nesting allowed (default :data:`MAX_DEPTH`).
+        max_alias_nodes: most nodes the aliases may stand for (default
+            :data:`MAX_ALIAS_NODES`).
+
     Raises:
-        ValueError: the text is not valid YAML (the message names ``source``, line and column).
+        ValueError: the text is not valid YAML, or exceeds a limit (the message names
+            ``source``, line and column).
+
+    Example:
+        >>> loads_located("a: &x [1, 2]\\nb: *x\\n")["b"]
+        [1, 2]
+        >>> loads_located("[" * 100 + "]" * 100, "deep.yaml")
+        Traceback (most recent call last):
+        ...
+        ValueError: deep.yaml:1:65: lists and mappings nested more than 64 levels deep; \
+flatten the document, or raise the limit with load_located(..., max_depth=N)
     """
+    loader = _make_loader(source, max_depth, max_alias_nodes)
     try:
-        return yaml.load(text, Loader=_make_loader(source))  # noqa: S506 - SafeLoader subclass
+        return yaml.load(text, Loader=loader)  # noqa: S506 - SafeLoader subclass
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark is not None else source
         raise ValueError(f"{where}: invalid YAML: {err.problem or err.context}") from err
 
 
-def load_located(path: str | Path) -> Any:
+def load_located(
+    path: str | Path, *, max_depth: int = MAX_DEPTH, max_alias_nodes: int = MAX_ALIAS_NODES
+) -> Any:
     """Read and parse the YAML file ``path`` (see :func:`loads_located`)."""
     path = Path(path)
-    return loads_located(path.read_text(encoding="utf-8"), str(path))
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise ValueError(
+            f"{path}: not UTF-8 text (byte {err.start}: {err.reason}); save the file as UTF-8"
+        ) from None
+    return loads_located(
+        text, str(path),
+        max_depth=max_depth, max_alias_nodes=max_alias_nodes,
+    )

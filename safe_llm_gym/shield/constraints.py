@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import difflib
 import functools
+import reprlib
 import warnings
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -148,6 +149,16 @@ class Constraint:
 
 def _at(where: str) -> str:
     return f"{where}: " if where else ""
+
+
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxlist, _SHORT.maxdict, _SHORT.maxstring, _SHORT.maxother = 2, 4, 4, 40, 40
+
+
+def _brief(value: object) -> str:
+    """``value``'s type and a short repr (bounded whatever the value: never the whole of a
+    large or deeply nested structure)."""
+    return f"{type(value).__name__} {_SHORT.repr(value)}"
 
 
 class ConstraintSet(Sequence[Constraint]):
@@ -265,7 +276,7 @@ class ConstraintSet(Sequence[Constraint]):
             else:
                 raise TypeError(
                     "each rule must be a Constraint, a (name, ltl[, description]) tuple or a "
-                    f"mapping with 'name' and 'ltl'; item #{i} is {rule!r}"
+                    f"mapping with 'name' and 'ltl'; item #{i} is {_brief(rule)}"
                 )
         return cls(out, name=name)
 
@@ -433,14 +444,31 @@ def _rule_from_mapping(rule: Mapping[str, Any], what: str) -> Constraint:
     for key in ("name", "ltl"):
         if key not in rule:
             raise ConstraintError(f"{_at(where)}{what}: missing key {key!r}")
+
+    def at(key: str) -> str:
+        return rule.where(key) if isinstance(rule, LocatedDict) else where
+
+    name = rule["name"]
+    if not isinstance(name, str):
+        raise ConstraintError(
+            f"{_at(at('name'))}{what}: 'name' must be a string, got {_brief(name)} (quote it "
+            "in YAML: name: '...')"
+        )
     ltl = rule["ltl"]
-    ltl_where = rule.where("ltl") if isinstance(rule, LocatedDict) else where
     if not isinstance(ltl, str):
         raise ConstraintError(
-            f"{_at(ltl_where)}rule {rule['name']!r}: 'ltl' must be a string (quote it in YAML), "
-            f"got {ltl!r}"
+            f"{_at(at('ltl'))}rule {name!r}: 'ltl' must be a string (quote it in YAML), "
+            f"got {_brief(ltl)}"
         )
-    return Constraint(str(rule["name"]), ltl, str(rule.get("description", "") or ""), ltl_where)
+    description = rule.get("description", "")
+    if description is None:
+        description = ""
+    if not isinstance(description, str):
+        raise ConstraintError(
+            f"{_at(at('description'))}rule {name!r}: 'description' must be a string (one "
+            f"sentence; quote it in YAML), got {_brief(description)}"
+        )
+    return Constraint(name, ltl, description, at("ltl"))
 
 
 def _resolve_ref(ref: str | Path) -> tuple[Path, str | None]:
@@ -472,7 +500,10 @@ def _resolve_ref(ref: str | Path) -> tuple[Path, str | None]:
 
 @functools.lru_cache(maxsize=256)
 def _load_file(path: str, set_name: str | None) -> ConstraintSet:
-    doc = load_located(path)
+    try:
+        doc = load_located(path)
+    except ValueError as err:  # invalid YAML, not UTF-8, or over a limit (located)
+        raise ConstraintError(str(err)) from None
     if not isinstance(doc, LocatedDict):
         raise ConstraintError(f"{path}:1:1: expected a mapping with a 'rules' list")
     unknown = set(doc) - {"description", "obstacles", "rules", "sets"}
@@ -489,49 +520,105 @@ def _load_file(path: str, set_name: str | None) -> ConstraintSet:
         if not isinstance(item, Mapping):
             raise ConstraintError(f"{doc.where('rules')}: rule #{i} must be a mapping")
         rules.append(_rule_from_mapping(item, f"rule #{i}"))
-    obstacles = doc.get("obstacles") or {}
+    obstacles = doc.get("obstacles")
+    if obstacles is None:
+        obstacles = {}
     if not isinstance(obstacles, Mapping):
-        raise ConstraintError(f"{doc.where('obstacles')}: 'obstacles' must map AP -> region")
+        raise ConstraintError(
+            f"{doc.where('obstacles')}: 'obstacles' must map AP -> region, got {_brief(obstacles)}"
+        )
+    for ap_name, region in obstacles.items():
+        if not isinstance(region, str):
+            where = (obstacles.where(ap_name) if isinstance(obstacles, LocatedDict)
+                     else doc.where("obstacles"))
+            raise ConstraintError(
+                f"{where}: obstacle {ap_name!r} must name its region (a string), got "
+                f"{_brief(region)}"
+            )
+    description = _text(doc, "description", "the file's 'description'")
     stem = Path(path).stem
     full = ConstraintSet(
-        rules,
-        name=stem,
-        obstacles={str(k): str(v) for k, v in obstacles.items()},
-        description=str(doc.get("description", "") or ""),
-        source=path,
+        rules, name=stem, obstacles=dict(obstacles), description=description, source=path
     )
+    sets = _sets(doc, full)
     if set_name is None:
         return full
-    sets = doc.get("sets") or {}
-    if not isinstance(sets, LocatedDict) or set_name not in sets:
-        known = ", ".join(sorted(sets)) if isinstance(sets, Mapping) else ""
+    if set_name not in sets:
+        known = ", ".join(sorted(sets))
         raise KeyError(f"{path}: no set {set_name!r}; sets: {known or '(none)'}")
-    entry = sets[set_name]
-    description = ""
-    if isinstance(entry, Mapping):
-        description = str(entry.get("description", "") or "")
-        entry = entry.get("rules", [])
-    if not isinstance(entry, list):
-        raise ConstraintError(f"{sets.where(set_name)}: set {set_name!r} must list rule names")
-    chosen: list[Constraint] = []
-    for item in entry:
-        if isinstance(item, Mapping):
-            chosen.append(_rule_from_mapping(item, f"set {set_name!r}"))
-        elif isinstance(item, str) and item in full.names:
-            chosen.append(full[item])
-        else:
-            close = difflib.get_close_matches(str(item), full.names, n=3, cutoff=0.5)
-            raise ConstraintError(
-                f"{sets.where(set_name)}: set {set_name!r} names unknown rule {item!r}"
-                + (f" (closest: {', '.join(close)})" if close else "")
-            )
+    chosen, set_description = sets[set_name]
     return ConstraintSet(
         chosen,
         name=f"{stem}:{set_name}",
         obstacles=full.obstacles,
-        description=description or full.description,
+        description=set_description or full.description,
         source=path,
     )
+
+
+def _text(doc: LocatedDict, key: str, what: str) -> str:
+    """The optional free-text value ``doc[key]`` ("" when absent or empty)."""
+    value = doc.get(key)
+    if value is None:
+        return ""
+    if not isinstance(value, str):
+        raise ConstraintError(
+            f"{doc.where(key)}: {what} must be a string (quote it in YAML), got {_brief(value)}"
+        )
+    return value
+
+
+def _sets(
+    doc: LocatedDict, full: ConstraintSet
+) -> dict[str, tuple[list[Constraint], str]]:
+    """Every set of the file, checked: name -> (rules, description)."""
+    sets = doc.get("sets")
+    if sets is None:
+        return {}
+    if not isinstance(sets, LocatedDict):
+        raise ConstraintError(
+            f"{doc.where('sets')}: 'sets' must map each set name to its rule names (or to a "
+            f"mapping with 'description' and 'rules'), got {_brief(sets)}"
+        )
+    out: dict[str, tuple[list[Constraint], str]] = {}
+    for set_name, entry in sets.items():
+        where = sets.where(set_name)
+        description = ""
+        if isinstance(entry, LocatedDict):
+            unknown = set(entry) - {"description", "rules"}
+            if unknown:
+                raise ConstraintError(
+                    f"{where}: set {set_name!r}: unknown key(s) {', '.join(sorted(unknown))}; "
+                    "a set mapping has 'description' and 'rules'"
+                )
+            description = _text(entry, "description", f"set {set_name!r}: 'description'")
+            if "rules" not in entry:
+                raise ConstraintError(f"{where}: set {set_name!r}: missing key 'rules'")
+            where = entry.where("rules")
+            entry = entry["rules"]
+        if not isinstance(entry, list):
+            raise ConstraintError(
+                f"{where}: set {set_name!r} must list rule names, got {_brief(entry)}"
+            )
+        chosen: list[Constraint] = []
+        for item in entry:
+            if isinstance(item, Mapping):
+                chosen.append(_rule_from_mapping(item, f"set {set_name!r}"))
+            elif not isinstance(item, str):
+                raise ConstraintError(
+                    f"{where}: set {set_name!r} must list rule names (strings), got "
+                    f"{_brief(item)} (quote it in YAML)"
+                )
+            elif item in full.names:
+                chosen.append(full[item])
+            else:
+                close = difflib.get_close_matches(item, full.names, n=3, cutoff=0.5)
+                raise ConstraintError(
+                    f"{where}: set {set_name!r} names unknown rule {item!r}"
+                    + (f" (closest: {', '.join(close)})" if close else "")
+                )
+        out[set_name] = (chosen, description)
+    return out
 
 
 ConstraintsLike: TypeAlias = (

@@ -146,3 +146,90 @@ def test_rule_over_too_many_aps_is_a_located_error(tmp_path: Path) -> None:
     cs = ConstraintSet.load(path)
     with pytest.raises(ConstraintError, match=rf"{path}:3:10: rule 'huge': .*at most"):
         cs.validate([f"p{i}" for i in range(25)])
+
+
+# --- hostile and malformed rule files (issue 13) ------------------------------------------
+
+
+def _alias_bomb(levels: int = 9) -> str:
+    lines = ["a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    prev = "a"
+    for name in "bcdefghijk"[:levels]:
+        lines.append(f"{name}: &{name} [{', '.join(['*' + prev] * 9)}]")
+        prev = name
+    lines += ["rules:", "  - name: boom", f"    ltl: *{prev}"]
+    return "\n".join(lines) + "\n"
+
+
+def test_an_alias_bomb_is_rejected_before_it_expands(tmp_path: Path) -> None:
+    path = write(tmp_path, _alias_bomb(), "bomb.yaml")
+    with pytest.raises(ConstraintError) as info:
+        ConstraintSet.load(path)
+    message = str(info.value)
+    assert message.startswith(f"{path}:") and "max_alias_nodes" in message
+    assert "lol" not in message and len(message) < 400  # nothing expanded into the message
+
+
+def test_a_small_alias_is_read_and_a_non_string_ltl_is_named_briefly(tmp_path: Path) -> None:
+    path = write(tmp_path, "rules:\n  - {name: r, ltl: &f 'G !p'}\n  - {name: s, ltl: *f}\n",
+                 "alias.yaml")
+    assert ConstraintSet.load(path)["s"].ltl == "G!p"
+    path = write(tmp_path, "rules:\n  - name: r\n    ltl: [" + ", ".join(["[a, b, c]"] * 50)
+                 + "]\n", "list.yaml")
+    with pytest.raises(ConstraintError, match=r"list.yaml:3:10: rule 'r': 'ltl' must be a "
+                                              r"string .*got list \[") as info:
+        ConstraintSet.load(path)
+    assert len(str(info.value)) < 300
+
+
+@pytest.mark.parametrize("text", ["- " * 5000 + "x\n", "[" * 5000 + "]" * 5000 + "\n",
+                                  "rules:\n  - name: r\n    ltl: " + "[" * 5000 + "]" * 5000])
+def test_deep_nesting_is_a_clear_error_not_a_recursion_error(tmp_path: Path, text: str) -> None:
+    path = write(tmp_path, text, "deep.yaml")
+    with pytest.raises(ConstraintError, match=r"deep.yaml:\d+:\d+: .*nested more than 64 "
+                                              r"levels deep.*max_depth=N"):
+        ConstraintSet.load(path)
+
+
+def test_a_list_description_is_an_error_not_a_string(tmp_path: Path) -> None:
+    path = write(tmp_path, "rules:\n  - name: r\n    ltl: G !p\n    description: [a, b]\n")
+    with pytest.raises(ConstraintError, match=r"rules.yaml:4:18: rule 'r': 'description' must "
+                                              r"be a string .*got list \['a', 'b'\]"):
+        ConstraintSet.load(path)
+    path = write(tmp_path, "description: {x: 1}\nrules:\n  - {name: r, ltl: G !p}\n", "d.yaml")
+    with pytest.raises(ConstraintError, match=r"d.yaml:1:14: the file's 'description' must be"):
+        ConstraintSet.load(path)
+
+
+def test_a_numeric_name_is_an_error_at_its_position(tmp_path: Path) -> None:
+    path = write(tmp_path, "rules:\n  - name: 123\n    ltl: G !p\n")
+    with pytest.raises(ConstraintError, match=r"rules.yaml:2:11: rule #0: 'name' must be a "
+                                              r"string, got int 123 \(quote it"):
+        ConstraintSet.load(path)
+    path = write(tmp_path, "rules:\n  - {name: '123', ltl: G !p}\nsets:\n  s: [123]\n", "n.yaml")
+    with pytest.raises(ConstraintError, match=r"n.yaml:4:6: set 's' must list rule names "
+                                              r"\(strings\), got int 123"):
+        ConstraintSet.load(f"{path}:s")
+
+
+@pytest.mark.parametrize("sets", ["sets: [a, b]", "sets: a", "sets:\n  s: {rules: [r], x: 1}",
+                                  "sets:\n  s: {description: d}", "sets:\n  s: nope"])
+def test_malformed_sets_are_errors_even_without_naming_a_set(tmp_path: Path, sets: str) -> None:
+    path = write(tmp_path, "rules:\n  - {name: r, ltl: G !p}\n" + sets + "\n")
+    with pytest.raises(ConstraintError, match=r"rules.yaml:\d+:\d+: .*(sets|set 's')"):
+        ConstraintSet.load(path)
+
+
+def test_lint_reports_a_list_of_sets(tmp_path: Path) -> None:
+    from safe_llm_gym.eval.lint import lint_rules
+
+    path = write(tmp_path, "rules:\n  - {name: r, ltl: G !p}\nsets: [a, b]\n")
+    findings = lint_rules(path)
+    assert [f.level for f in findings] == ["error"]
+    assert "rules.yaml:3:7" in str(findings[0]) and "'sets' must map" in str(findings[0])
+
+
+def test_an_obstacle_region_must_be_a_string(tmp_path: Path) -> None:
+    path = write(tmp_path, "obstacles:\n  in_lava: [1]\nrules:\n  - {name: r, ltl: G !in_lava}\n")
+    with pytest.raises(ConstraintError, match=r"rules.yaml:2:12: obstacle 'in_lava' must name"):
+        ConstraintSet.load(path)
