@@ -52,18 +52,20 @@ class BudgetExceeded(ValueError):
     """A translation needed more than its budget.
 
     Attributes:
-        limit: ``"max_states"``, ``"timeout"`` or ``"max_bytes"``.
+        limit: ``"max_states"``, ``"timeout"``, ``"max_bytes"`` or ``"max_nnf_size"``.
         value: the limit's value.
         formula: the formula text (shortened).
     """
 
-    def __init__(self, limit: str, value: float, formula: str, what: str, flag: str) -> None:
+    def __init__(
+        self, limit: str, value: float, formula: str, what: str, flag: str, how: str = ""
+    ) -> None:
         self.limit = limit
         self.value = value
         self.formula = formula
+        how = how or f"raise the budget with {limit}=N (command line: {flag})"
         super().__init__(
-            f"translating {formula!r} {what}: split the rule into smaller rules, or raise the "
-            f"budget with {limit}=N (command line: {flag})"
+            f"translating {formula!r} {what}: split the rule into smaller rules, or {how}"
         )
 
 

@@ -277,6 +277,7 @@ class _Parser:
 
     def binary(self, min_prec: int, after: _Token | None) -> Formula:
         left = self.unary(after)
+        chain = 0  # left-nested binary nodes built here (a xor b xor c ...)
         while True:
             tok = self.peek()
             if tok.kind != "op" or tok.value not in _BINARY:
@@ -300,6 +301,13 @@ class _Parser:
                     continue
             finally:
                 self.depth -= 1
+            chain += 1
+            if self.depth + chain > MAX_DEPTH:
+                raise self.error(
+                    tok,
+                    f"expected a formula nested at most {MAX_DEPTH} operators deep: split it "
+                    "into several rules or name subformulas",
+                )
             left = _BUILD[tok.value](left, right)
 
     def unary(self, after: _Token | None) -> Formula:

@@ -40,7 +40,12 @@ from .formula import (
     X,
 )
 
-__all__ = ["nnf", "simplify", "is_eventual", "is_universal"]
+__all__ = ["nnf", "simplify", "is_eventual", "is_universal", "MAX_NNF_SIZE"]
+
+MAX_NNF_SIZE = 20_000
+"""Largest negation normal form (nodes, as a tree) :func:`nnf` builds. Each ``xor`` or
+``<->`` doubles its operands, so a chain of them grows exponentially; the check runs before
+the node is built."""
 
 
 @lru_cache(maxsize=65536)
@@ -68,6 +73,17 @@ def _nnf(f: Formula, neg: bool) -> Formula:
     if k in ("xor", "equiv"):
         same = (k == "equiv") != neg  # the two sides must agree
         a, na, b, nb = _nnf(c[0], False), _nnf(c[0], True), _nnf(c[1], False), _nnf(c[1], True)
+        size = a.size + na.size + b.size + nb.size + 3
+        if size > MAX_NNF_SIZE:
+            from .budget import BudgetExceeded
+
+            text = str(f)
+            raise BudgetExceeded(
+                "max_nnf_size", MAX_NNF_SIZE, text if len(text) <= 80 else text[:77] + "...",
+                f"needs a negation normal form of more than {MAX_NNF_SIZE} nodes (each 'xor' "
+                "and '<->' doubles its operands)", "",
+                "raise safe_llm_gym.ltl.simplify.MAX_NNF_SIZE",
+            )
         if same:
             return Or(And(a, b), And(na, nb))
         return Or(And(a, nb), And(na, b))

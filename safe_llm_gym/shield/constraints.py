@@ -583,6 +583,11 @@ def _sets(
     out: dict[str, tuple[list[Constraint], str]] = {}
     for set_name, entry in sets.items():
         where = sets.where(set_name)
+        if not set_name.strip() or any(ch in set_name for ch in ":/\\"):
+            raise ConstraintError(
+                f"{where}: set name {set_name!r} must be non-empty and free of ':', '/' and "
+                "'\\' (it is referred to as FILE.yaml:NAME)"
+            )
         description = ""
         if isinstance(entry, LocatedDict):
             unknown = set(entry) - {"description", "rules"}

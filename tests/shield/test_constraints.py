@@ -233,3 +233,9 @@ def test_an_obstacle_region_must_be_a_string(tmp_path: Path) -> None:
     path = write(tmp_path, "obstacles:\n  in_lava: [1]\nrules:\n  - {name: r, ltl: G !in_lava}\n")
     with pytest.raises(ConstraintError, match=r"rules.yaml:2:12: obstacle 'in_lava' must name"):
         ConstraintSet.load(path)
+
+
+def test_a_set_name_that_cannot_be_referred_to_is_an_error(tmp_path: Path) -> None:
+    path = write(tmp_path, "rules:\n  - {name: r, ltl: G !p}\nsets:\n  ':s': [r]\n")
+    with pytest.raises(ConstraintError, match=r"rules.yaml:4:9: set name ':s' must be non-empty"):
+        ConstraintSet.load(path)
