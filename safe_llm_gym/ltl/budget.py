@@ -42,8 +42,8 @@ DEFAULT_TIMEOUT = 5.0
 """Most seconds one job may take, counted as CPU time of the thread doing it
 (``time.thread_time``): a loaded machine slows a job down but does not make it fail."""
 DEFAULT_MAX_BYTES = 256 * 2**20
-"""Most bytes of edge guards one list of edges may hold (a guard over ``k`` APs is
-``2**k`` bits, 128 KiB at 20 APs)."""
+"""Most bytes of edge guards one job may hold (a guard over ``k`` APs is ``2**k`` bits,
+128 KiB at 20 APs), counted as they are kept, and at once in any one list."""
 
 _EXCERPT = 80
 
@@ -82,7 +82,7 @@ class Budget:
         ValueError: a limit is not a positive number.
     """
 
-    __slots__ = ("formula", "max_states", "timeout", "max_bytes", "deadline")
+    __slots__ = ("formula", "max_states", "timeout", "max_bytes", "deadline", "kept")
 
     def __init__(
         self,
@@ -107,6 +107,7 @@ class Budget:
         self.timeout = float(timeout)
         self.max_bytes = max_bytes
         self.deadline = time.thread_time() + self.timeout
+        self.kept = 0  # bytes of guards kept so far by the job
 
     def states(self, n: int) -> None:
         """Check that an automaton may have ``n`` states (and the clock)."""
@@ -127,15 +128,22 @@ class Budget:
             )
 
     def memory(self, n_guards: int, guard_bits: int) -> None:
-        """Check that ``n_guards`` guards of ``guard_bits`` bits each fit (and the clock)."""
-        if n_guards * (guard_bits // 8 + 1) > self.max_bytes:
+        """Check that ``n_guards`` more guards of ``guard_bits`` bits each fit beside those
+        kept (and the clock)."""
+        need = n_guards * (guard_bits // 8 + 1)
+        if self.kept + need > self.max_bytes:
             raise BudgetExceeded(
                 "max_bytes", self.max_bytes, self.formula,
-                f"needs more than max_bytes={self.max_bytes} bytes of edge guards "
-                f"({n_guards} guards of {guard_bits} bits)",
-                "--max-bytes N",
+                f"needs more than max_bytes={self.max_bytes} bytes of edge guards (one guard "
+                f"over {guard_bits.bit_length() - 1} APs takes {guard_bits // 8} bytes)",
+                "", "raise the budget with max_bytes=N (Python API)",
             )
         self.tick()
+
+    def keep(self, n_guards: int, guard_bits: int) -> None:
+        """Count ``n_guards`` guards of ``guard_bits`` bits as kept by the job (checked)."""
+        self.memory(n_guards, guard_bits)
+        self.kept += n_guards * (guard_bits // 8 + 1)
 
 
 _ACTIVE: ContextVar[Budget | None] = ContextVar("safe_llm_gym_ltl_budget", default=None)

@@ -38,7 +38,7 @@ from collections.abc import Sequence
 from . import budget as _budget
 from .formula import And, Formula
 from .guards import Alphabet, cubes
-from .monitor import Monitor, Verdict, _minimise, _Symbolic
+from .monitor import Monitor, Verdict, _check_table, _minimise, _Symbolic
 
 __all__ = ["components", "lift", "product_monitor"]
 
@@ -127,7 +127,7 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
          for q in range(m.n_states)]
         for m in moving
     ]
-    budget.memory(sum(len(out) for rows in lifted for out in rows), alphabet.size)
+    budget.keep(sum(len(out) for rows in lifted for out in rows), alphabet.size)
     sink: tuple[int, ...] = (-1,)  # every VIOLATED product state: VIOLATED is absorbing
     start = tuple(m.initial for m in moving)
     ids: dict[tuple[int, ...], int] = {}
@@ -164,9 +164,11 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
                     guard &= g
                 dst = state_id(tuple(d for _, d in combo))
                 out[dst] = out.get(dst, 0) | guard
+            budget.keep(len(out), alphabet.size)
             trans.append([(g, d) for d, g in out.items()])
         i += 1
     trans, outputs, init = _minimise(trans, outputs, 0)
+    _check_table(len(trans), len(aps))
     return Monitor(f, aps, trans, outputs, init)
 
 

@@ -122,6 +122,7 @@ def _subset_product(
                 order.append(succ)
             dst = ids[succ]
             out[dst] = out.get(dst, 0) | atom
+        budget.keep(len(out), alphabet.size)
         trans.append([(g, d) for d, g in out.items()])
         i += 1
     return trans, [output(s) for s in order]
@@ -360,7 +361,14 @@ def ltl3_monitor_of(f: Formula, pos: Automaton, neg: Automaton) -> Monitor:
 
     trans, outputs = _subset_product([pos, neg], verdict)
     trans, outputs, init = _minimise(trans, outputs, 0)
+    _check_table(len(trans), len(pos.aps))
     return Monitor(f, pos.aps, trans, outputs, init)
+
+
+def _check_table(n_states: int, k: int) -> None:
+    """Count the numpy table of a monitor (a row of ``2**k`` int32 per state) in the budget."""
+    if k <= FULL_TABLE_MAX_APS:
+        _budget.current().keep(32 * n_states, 1 << k)
 
 
 def violation_monitor(

@@ -61,6 +61,7 @@ class _Expander:
         found = self.memo.get(f)
         if found is None:
             found = _merge(self._expand(f))
+            self.budget.keep(len(found), self.alphabet.size)
             self.memo[f] = found
         return found
 
