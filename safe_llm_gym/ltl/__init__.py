@@ -12,6 +12,9 @@ Contents:
   satisfy a formula (what ``ltl2tgba -M -D`` prints).
 * :func:`is_satisfiable`, :func:`is_valid`, :func:`diagnose`, :class:`Diagnosis` -- what a
   rule author needs to know about a rule.
+* :class:`BudgetExceeded` -- a translation over its budget (``max_states``, ``timeout``);
+  :mod:`~safe_llm_gym.ltl.budget` has the limits, :mod:`~safe_llm_gym.ltl.compose` the exact
+  decomposition of conjunctions over disjoint APs that monitors and diagnoses use.
 
 Example:
     >>> m = build_monitor("!grab_salmon W open_microwave")
@@ -23,6 +26,7 @@ Example:
 """
 
 from .automaton import Automaton, sccs
+from .budget import BudgetExceeded
 from .diagnose import Diagnosis, diagnose, is_satisfiable, is_valid
 from .formula import (
     FALSE,
@@ -49,7 +53,7 @@ from .simplify import nnf, simplify
 from .translate import translate
 
 __all__ = [
-    "Automaton", "sccs", "Diagnosis", "diagnose", "is_satisfiable", "is_valid",
+    "Automaton", "sccs", "BudgetExceeded", "Diagnosis", "diagnose", "is_satisfiable", "is_valid",
     "FALSE", "TRUE", "And", "Equiv", "F", "Formula", "G", "Implies", "M", "Not", "Or", "R",
     "U", "W", "X", "Xor", "ap", "Monitor", "Verdict", "build_monitor", "violation_monitor",
     "LTLSyntaxError", "parse", "nnf", "simplify", "translate",

@@ -13,6 +13,7 @@ monitors of one state each.
 Contents:
 
 * :func:`components` -- the top-level conjuncts grouped by shared APs.
+* :func:`connected_groups` -- any items grouped by shared APs (what ``components`` uses).
 * :func:`lift` -- a guard over some APs as a guard over a larger alphabet.
 * :func:`product_monitor` -- the monitor of a conjunction from its components' monitors.
 
@@ -33,14 +34,45 @@ Example:
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
+from typing import TypeVar
 
 from . import budget as _budget
 from .formula import And, Formula
 from .guards import Alphabet, cubes
 from .monitor import Monitor, Verdict, _check_table, _minimise, _Symbolic
 
-__all__ = ["components", "lift", "product_monitor"]
+__all__ = ["components", "connected_groups", "lift", "product_monitor"]
+
+T = TypeVar("T")
+
+
+def connected_groups(items: Sequence[T], aps_of: Callable[[T], Iterable[str]]) -> list[list[T]]:
+    """``items`` grouped into the connected components of "shares an AP" (order kept).
+
+    Example:
+        >>> connected_groups(["ab", "c", "bd", "e"], lambda s: s)
+        [['ab', 'bd'], ['c'], ['e']]
+    """
+    parent = list(range(len(items)))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[str, int] = {}
+    for i, item in enumerate(items):
+        for name in sorted(aps_of(item)):
+            if name in owner:
+                parent[find(i)] = find(owner[name])
+            else:
+                owner[name] = i
+    groups: dict[int, list[T]] = {}
+    for i, item in enumerate(items):
+        groups.setdefault(find(i), []).append(item)
+    return list(groups.values())
 
 
 def components(f: Formula) -> list[Formula]:
@@ -51,28 +83,10 @@ def components(f: Formula) -> list[Formula]:
     """
     if f.kind != "and":
         return [f]
-    parts = f.children
-    parent = list(range(len(parts)))
-
-    def find(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    owner: dict[str, int] = {}
-    for i, part in enumerate(parts):
-        for name in sorted(part.aps):
-            if name in owner:
-                parent[find(i)] = find(owner[name])
-            else:
-                owner[name] = i
-    groups: dict[int, list[Formula]] = {}
-    for i, part in enumerate(parts):
-        groups.setdefault(find(i), []).append(part)
+    groups = connected_groups(f.children, lambda part: part.aps)
     if len(groups) == 1:
         return [f]
-    return [And(*g) for g in groups.values()]
+    return [And(*g) for g in groups]
 
 
 def lift(guard: int, aps: Sequence[str], index: dict[str, int], alphabet: Alphabet) -> int:

@@ -52,6 +52,7 @@ from pathlib import Path
 from typing import Any, TypeAlias, overload
 
 from safe_llm_gym.ltl import Formula, LTLSyntaxError, diagnose, is_satisfiable, parse
+from safe_llm_gym.ltl.compose import connected_groups
 from safe_llm_gym.shield._yaml import LocatedDict, load_located
 
 __all__ = [
@@ -371,25 +372,7 @@ class ConstraintSet(Sequence[Constraint]):
         Rules over disjoint AP sets are independent: their conjunction is satisfiable iff each
         group's is, so the joint check runs per group, on small conjunctions.
         """
-        parent = list(range(len(self._items)))
-
-        def find(i: int) -> int:
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
-        owner: dict[str, int] = {}
-        for i, c in enumerate(self._items):
-            for ap in sorted(c.aps):
-                if ap in owner:
-                    parent[find(i)] = find(owner[ap])
-                else:
-                    owner[ap] = i
-        groups: dict[int, list[Constraint]] = {}
-        for i, c in enumerate(self._items):
-            groups.setdefault(find(i), []).append(c)
-        return [tuple(g) for g in groups.values()]
+        return [tuple(g) for g in connected_groups(self._items, lambda c: c.aps)]
 
     def conflict(self) -> tuple[Constraint, ...] | None:
         """A minimal jointly-unsatisfiable subset of the rules, or None if none is found.
