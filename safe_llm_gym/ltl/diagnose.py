@@ -34,6 +34,7 @@ from . import budget as _budget
 from .automaton import Automaton, Edge
 from .compose import components
 from .formula import Formula, Not
+from .guards import Alphabet
 from .monitor import Verdict, ltl3_monitor_of, violation_monitor_of
 from .parser import parse
 from .simplify import nnf
@@ -225,6 +226,7 @@ def diagnose(
         BudgetExceeded: (a ``ValueError``) the diagnosis needs more than its budget.
     """
     f = parse(formula)
+    Alphabet(len(f.aps))  # the monitor needs one alphabet over all the APs: check it fits
     with _budget.scope(f, max_states, timeout):
         parts = components(f) if compositional else [f]
         if len(parts) == 1:

@@ -122,3 +122,10 @@ def test_connected_conjuncts_stay_one_group() -> None:
     f = parse("G(a -> F b) & G(b -> F c) & G !d")
     assert [str(p) for p in components(f)] == ["G!d", "G(a -> Fb) & G(b -> Fc)"]
     assert components(parse("a U b")) == [parse("a U b")]
+
+
+def test_more_aps_than_one_monitor_holds_is_an_error_for_diagnosis_too() -> None:
+    eleven = " & ".join(f"G(a{i} -> F b{i})" for i in range(11))  # 22 APs
+    for analyse in (diagnose, build_monitor):
+        with pytest.raises(ValueError, match="at most 20 atomic propositions, got 22"):
+            analyse(eleven)

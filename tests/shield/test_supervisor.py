@@ -158,3 +158,17 @@ def test_monitors_without_a_full_table_take_the_stepping_path() -> None:
     assert sup.find_obstacles(set(big_aps[:-1]), candidates=big_aps) == {"p17"}
     sup.commit({"r"})
     assert sup.safe_actions([{"q"}]).tolist() == [True]
+
+
+def test_a_rule_of_nine_response_conjuncts_and_a_ban_is_enforced_over_19_aps() -> None:
+    """Issue 13: a wide conjunction gets its monitor from the parts; the ban still fires."""
+    rule = " & ".join(f"G(a{i} -> F b{i})" for i in range(9)) + " & G !crash"
+    props = [f"a{i}" for i in range(9)] + [f"b{i}" for i in range(9)] + ["crash"]
+    sup = Supervisor([("respond_and_never_crash", rule, "answer every a with its b; no crash")],
+                     props)
+    assert sup.monitors[0].n_states == 2
+    assert sup.check_safety([{"a0", "b5"}, {"a3"}]) == []
+    (v,) = sup.check_safety([{"a1"}, {"crash", "b1"}])
+    assert v.rule == "respond_and_never_crash" and v.label == frozenset({"crash", "b1"})
+    assert sup.commit({"a2"}) == []
+    assert sup.verdicts()["respond_and_never_crash"] == Verdict.UNDECIDED
