@@ -113,9 +113,14 @@ def test_a_safety_part_still_fires_among_nineteen_aps() -> None:
 
 
 def test_translating_the_ten_rules_stops_with_the_budget_error() -> None:
+    # 20 APs: a guard is 128 KiB, so the guard memory runs out first
+    with pytest.raises(BudgetExceeded, match=r"max_bytes=268435456 bytes .*20 APs") as info:
+        translate(TEN)
+    assert info.value.limit == "max_bytes" and "G(a0 -> Fb0)" in str(info.value)
+    eight = " & ".join(f"G(a{i} -> F b{i})" for i in range(8))
     with pytest.raises(BudgetExceeded, match=r"max_states=50 .*--max-states N") as info:
-        translate(TEN, max_states=50)
-    assert info.value.limit == "max_states" and "G(a0 -> Fb0)" in str(info.value)
+        translate(eight, max_states=50)
+    assert info.value.limit == "max_states"
 
 
 def test_connected_conjuncts_stay_one_group() -> None:
