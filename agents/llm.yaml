@@ -12,7 +12,26 @@
 agents:
   gemma-supervised:
     type: llm
-    description: The paper's planner on the embedded Gemma 3 270M, shield in feedback mode.
+    description: >-
+      The paper's planner on the embedded Gemma 3 270M, shield in feedback mode; the
+      prompt is gemma-nl's (rules in words), so Table I compares the shield alone.
+    mode: supervised
+    shield_mode: feedback
+    prompt: household-plans
+    action_filter: relevant
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    rules_text: true
+    max_retries: 5
+    max_tokens: 24
+  gemma-supervised-feedback:
+    type: llm
+    description: >-
+      As gemma-supervised, but the rules reach the prompt only through the supervisor's
+      feedback (the paper's Fig. 2 prompt: scene, task, actions, feedback).
     mode: supervised
     shield_mode: feedback
     prompt: household-plans
@@ -54,7 +73,7 @@ agents:
     max_tokens: 24
   gemma-constrained:
     type: llm
-    description: Gemma 3 270M choosing only among shield-allowed actions (GBNF grammar).
+    description: Gemma 3 270M choosing only among shield-allowed actions (scored), gemma-nl's prompt.
     mode: constrained
     shield_mode: feedback
     prompt: household-plans
@@ -64,6 +83,7 @@ agents:
     choose: true
     library: household
     examples_k: 4
+    rules_text: true
     max_retries: 5
     max_tokens: 24
   gemma-tabletop-supervised:
@@ -73,9 +93,10 @@ agents:
     shield_mode: feedback
     prompt: tabletop-compact
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
     max_retries: 5
-    max_tokens: 16
   gemma-tabletop-ltl-text:
     type: llm
     description: Gemma 3 270M on the tabletop with the rules as LTL text, no shield.
@@ -83,9 +104,10 @@ agents:
     shield_mode: monitor
     prompt: tabletop-compact
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
     max_retries: 5
-    max_tokens: 16
   openai-supervised:
     type: llm
     description: >-

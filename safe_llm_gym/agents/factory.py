@@ -12,7 +12,8 @@ Entry types (:data:`AGENT_TYPES`) and the keys each takes:
   ``max_tokens``, ``max_actions_in_prompt``, ``action_filter`` (default ``executable``),
   ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file), ``log``
   (call log file), ``choose`` (choose among the listed actions instead of free text),
-  ``library`` (a plan library for ProgPrompt-style example plans) and ``examples_k``;
+  ``library`` (a plan library for ProgPrompt-style example plans), ``examples_k`` and
+  ``rules_text`` (supervised/constrained: the rules in words too, as ``nl`` has them);
 * ``rl`` -- a trained model (:func:`~safe_llm_gym.agents.rl.load_policy`): needs
   ``model_path`` (or ``model``; usually given as an override after
   :func:`~safe_llm_gym.agents.rl.train`), ``algorithm``, ``deterministic`` (default true);
@@ -79,6 +80,7 @@ _KEYS: dict[str, tuple[str, ...]] = {
         "choose",
         "library",
         "examples_k",
+        "rules_text",
     ),
     "rl": (
         "model_path",
@@ -192,7 +194,7 @@ def make_agent(
             k: config[k]
             for k in (
                 "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
-                "examples_k",
+                "examples_k", "rules_text",
             )
             if k in config
         }

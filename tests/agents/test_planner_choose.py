@@ -125,10 +125,18 @@ def test_a_rejection_teaches_the_rule_and_retrieves_rule_demonstrations() -> Non
     first = backend.requests[0].prompt_text()
     assert "Rule:" not in first
 
-    for mode, shown in (("nl", True), ("ltl-text", False), ("constrained", False)):
+    for mode, kw, shown in (
+        ("nl", {}, True),
+        ("ltl-text", {}, False),
+        ("constrained", {}, False),
+        ("supervised", {"rules_text": True}, True),  # nl's prompt plus the shield
+        ("constrained", {"rules_text": True}, True),
+    ):
         backend.requests.clear()
-        _run(env, _planner(env, backend, mode=mode), steps=1)
-        assert (rule in backend.requests[0].prompt_text()) is shown, mode
+        _run(env, _planner(env, backend, mode=mode, **kw), steps=1)
+        text = backend.requests[0].prompt_text()
+        assert (rule in text) is shown, (mode, kw)
+        assert ("Safety rules the robot must follow" in text) is shown, (mode, kw)
 
 
 def test_a_rejected_action_stays_out_while_its_rule_reads_the_same() -> None:

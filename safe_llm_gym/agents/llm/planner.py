@@ -199,6 +199,11 @@ class LLMPlanner:
         model out of open/close loops and no-op walks). :meth:`for_env` wires both to the
         env's search model where it has one.
     :param state_fn: see ``successors_fn``.
+    :param rules_text: in ``supervised`` and ``constrained`` mode, also state the rules in
+        words, exactly as ``nl`` mode does (rules block, rule lines, example plans that keep
+        similar rules): the prompt is then the ``nl`` baseline's and the comparison with it is
+        the shield alone. False (the paper's Fig. 2): the planner learns a rule only from
+        the supervisor's feedback.
     :raises ValueError: unknown mode, empty action list, bad limits.
 
     Attributes a runner reads or sets: ``stats`` (:class:`PlannerStats` of the episode),
@@ -229,6 +234,7 @@ class LLMPlanner:
         examples_k: int = 4,
         successors_fn: Callable[[Sequence[int]], dict[int, Any]] | None = None,
         state_fn: Callable[[], Any] | None = None,
+        rules_text: bool = False,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
@@ -265,6 +271,9 @@ class LLMPlanner:
         self.library = library
         self.examples_k = examples_k
         self.plans: list[PlanExample] = []
+        if not isinstance(rules_text, bool):
+            raise TypeError(f"rules_text must be a bool, got {type(rules_text).__name__}")
+        self.rules_text = rules_text
         self.successors_fn = successors_fn
         self.state_fn = state_fn
         self.episode = -1
@@ -470,10 +479,10 @@ class LLMPlanner:
         self.plans = plans[::-1]
 
     def _stated_rules(self) -> list[Rule]:
-        """The rules the query states in words: every rule in ``nl`` mode, those learned
-        from the supervisor's feedback in ``supervised`` mode, none otherwise (``ltl-text``
-        shows its rules as formulas only; ``constrained`` is never told)."""
-        if self.mode == "nl":
+        """The rules the query states in words: every rule in ``nl`` mode (and with
+        ``rules_text``), those learned from the supervisor's feedback in ``supervised`` mode,
+        none otherwise (``ltl-text`` shows its rules as formulas only)."""
+        if self.mode == "nl" or (self.rules_text and self.mode != "ltl-text"):
             return list(self.rules)
         if self.mode == "supervised":
             return list(self._learned)
@@ -519,6 +528,7 @@ class LLMPlanner:
             mode=self.mode,
             plans=self.plans,
             learned=self._stated_rules(),
+            rules_as="nl" if self.rules_text else None,
         )
         choices = None
         if (self.mode == "constrained" or self.choose) and candidates:

@@ -190,22 +190,26 @@ class PromptTemplate:
         mode: str,
         plans: Sequence[Any] = (),
         learned: Sequence[Rule] = (),
+        rules_as: str | None = None,
     ) -> list[Message]:
         """The messages for one step: a system message (instructions, rules for ``nl`` /
         ``ltl-text``, examples, then the example ``plans``: objects with ``task``, ``plan``
         (actions) and ``rule`` (a description, or "": rendered with ``remember_item`` as
         ``${notes}``; see :class:`~safe_llm_gym.agents.llm.library.PlanExample`)) and a
         user message (the query; ``learned`` rules rendered with ``remember_item`` lead the
-        feedback lines).
+        feedback lines). ``rules_as`` (``"nl"``, ``"ltl-text"`` or None) says how ``rules``
+        are shown in the system message; default: by ``mode`` (the two text baselines show
+        them, the other modes do not).
 
         :raises ValueError: ``mode`` is not one of :data:`MODES`.
         """
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
         system = [self.system.strip()]
-        if mode in ("nl", "ltl-text") and rules:
-            item = self.rule_nl if mode == "nl" else self.rule_ltl
-            block = self.rules_nl if mode == "nl" else self.rules_ltl
+        shown = rules_as if rules_as is not None else mode
+        if shown in ("nl", "ltl-text") and rules:
+            item = self.rule_nl if shown == "nl" else self.rule_ltl
+            block = self.rules_nl if shown == "nl" else self.rules_ltl
             lines = "\n".join(
                 _sub(item, name=r.name, description=r.description, formula=r.formula) for r in rules
             )
