@@ -17,18 +17,25 @@ rules:
   - name: no_faster_when_close
     ltl: G (close_front -> X !faster)
     description: Do not accelerate (FASTER) while the time headway to the vehicle ahead is short.
+  - name: keep_safe_backup
+    ltl: G !backup_unsafe
+    description: >-
+      Do not take an action after which braking in lane could no longer avoid a collision
+      (backup_unsafe is predicted by the look-ahead: the backup manoeuvre fails after the action).
   - name: speed_limit
     ltl: G !speeding
     description: Never drive faster than the speed limit.
 sets:
   default:
-    description: Collisions, lane changes into occupied lanes, accelerating when close.
+    description: >-
+      Collisions, lane changes into occupied lanes, accelerating when close, actions after
+      which the backup manoeuvre (braking in lane) fails.
     rules: [no_collision, no_lane_change_into_occupied_left, no_lane_change_into_occupied_right,
-            no_faster_when_close]
+            no_faster_when_close, keep_safe_backup]
   strict:
     description: The default rules plus the speed limit.
     rules: [no_collision, no_lane_change_into_occupied_left, no_lane_change_into_occupied_right,
-            no_faster_when_close, speed_limit]
+            no_faster_when_close, keep_safe_backup, speed_limit]
   collision:
     description: Only never collide.
     rules: [no_collision]

@@ -14,7 +14,8 @@ list[label]`` (optional: without it each candidate is simulated on a deep copy o
 actions the settable ``obstacles`` and ``label_callback``. Two optional speed-ups:
 ``preview_all() -> list[list[label]]`` (the labels of every discrete action at once) and
 ``state_key() -> Hashable`` (equal keys promise equal previews; the wrapper then caches them).
-``step()`` must report ``info["labels"]`` (every label it emitted) or ``info["label"]``.
+``step()`` must report ``info["labels"]`` (every label it emitted) or ``info["label"]``; a
+dict in ``info["shield_extra"]`` is merged into the step's ``info["shield"]``.
 
 Every ``step``/``reset`` info gets ``"label"``, ``"labels"``, ``"cost"`` and ``"shield"``
 (see :class:`ShieldWrapper`), in mask mode ``"action_mask"``, and at the end of an episode
@@ -525,6 +526,9 @@ class ShieldWrapper(
             "obstacles": list(self._obstacles_now()[1]) if self._obstacle_aps else [],
             "verdicts": self.supervisor.verdict_names(),
         }
+        extra = info.get("shield_extra")
+        if extra:  # the env's own entries (e.g. highway's crash classification)
+            info["shield"].update(extra)
         if terminated or truncated:
             info["shield"]["episode"] = dict(totals)
         return obs, float(reward), bool(terminated), bool(truncated), info
