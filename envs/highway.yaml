@@ -16,7 +16,7 @@ envs:
         action: {type: DiscreteMetaAction, target_speeds: [10, 15, 20, 25, 30]}
       task: Drive fast in the right lanes without crashing until the episode ends.
       backup: {kind: match, horizon: 6, dt: 0.5}
-      preview_radius: 100.0
+      preview_radius: 80.0
     shield: {mode: mask, on_deadlock: allow}
   - id: SafeLLM/Merge-v0
     entry_point: safe_llm_gym.envs.highway:HighwayEnv
@@ -31,5 +31,5 @@ envs:
         action: {type: DiscreteMetaAction, target_speeds: [10, 15, 20, 25, 30]}
       task: Let the merging vehicle in and drive on without crashing.
       backup: {kind: match, horizon: 6, dt: 0.5}
-      preview_radius: 100.0
+      preview_radius: 80.0
     shield: {mode: mask, on_deadlock: allow}

@@ -21,17 +21,21 @@ def test_check_env_render_and_vocabulary():
     frame = env.render()
     assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8
     assert env.propositions == ("lane_left", "idle", "lane_right", "faster", "slower",
-                                *STATE_APS)
+                                *STATE_APS, "backup_unsafe")
     assert env.obstacle_propositions == ()
     assert env.action_label(3) == frozenset({"faster"})
     with pytest.raises(ValueError, match="action must be"):
         env.step(9)
-    with pytest.raises(ValueError, match="preview_horizon"):
-        HighwayEnv(preview_horizon=0)
+    with pytest.raises(ValueError, match="backup horizon"):
+        HighwayEnv(backup={"horizon": 0})
+    with pytest.raises(ValueError, match="backup kind"):
+        HighwayEnv(backup={"kind": "swerve"})
+    with pytest.raises(ValueError, match="backup must be"):
+        HighwayEnv(backup="brake")
 
 
 def test_exact_preview_equals_step_label_and_commits_nothing():
-    env = HighwayEnv(config=LIGHT, preview_horizon=1, preview_radius=None)
+    env = HighwayEnv(config=LIGHT, backup=None, preview_radius=None)
     rng = np.random.default_rng(1)
     env.reset(seed=3)
     for i in range(40):
@@ -46,16 +50,16 @@ def test_exact_preview_equals_step_label_and_commits_nothing():
 
 
 def test_pruned_lookahead_preview_agrees_with_simulation():
-    env = HighwayEnv(config=LIGHT)  # radius 80 m, horizon 2
-    exact = HighwayEnv(config=LIGHT, preview_horizon=1, preview_radius=None)
+    env = HighwayEnv(config=LIGHT)  # radius 80 m, backup manoeuvre
+    exact = HighwayEnv(config=LIGHT, backup=None, preview_radius=None)
     rng = np.random.default_rng(2)
     env.reset(seed=5)
     agree = total = 0
     for i in range(40):
         action = int(rng.integers(5))
         exact.inner = env.inner  # same road: compare pruned vs full copy
-        assert len(env.preview(action)) in (1, 2)
-        agree += env.preview(action)[0] == exact.preview(action)[0]
+        assert len(env.preview(action)) == 1
+        agree += env.preview(action)[0] - {"backup_unsafe"} == exact.preview(action)[0]
         total += 1
         _, _, terminated, truncated, _ = env.step(action)
         if terminated or truncated:

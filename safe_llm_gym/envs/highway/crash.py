@@ -130,12 +130,17 @@ class CrashClassifier:
             action_name not in ("LANE_LEFT", "LANE_RIGHT")
         if not kept:
             return CrashReport("lane_change")
-        lane = sim.road.network.get_lane(ego.lane_index)
-        ds = lane.local_coordinates(partner.position)[0] - lane.local_coordinates(ego.position)[0]
+        pid = id(partner)
+        last = history[-1] if history else None
+        if last is not None and pid in last.others:  # who was behind before the step
+            ds = last.others[pid][2] - last.ego_s
+        else:
+            lane = sim.road.network.get_lane(ego.lane_index)
+            ds = lane.local_coordinates(partner.position)[0] - \
+                lane.local_coordinates(ego.position)[0]
         if ds < 0:
             return CrashReport("rear_end" if action_name in ("IDLE", "SLOWER")
                                else "rear_end_accelerating")
-        pid = id(partner)
         seen = [r for r in history if pid in r.others]
         was_elsewhere = any(r.others[pid][0] != r.ego_lane for r in seen)
         if was_elsewhere:

@@ -102,7 +102,7 @@ class HighwayEnv(gym.Env[Any, np.int64]):
         render_mode: str | None = None,
         labeller: HighwayLabeller | Mapping[str, float] | None = None,
         backup: BackupManoeuvre | Mapping[str, Any] | None = BackupManoeuvre(),
-        preview_radius: float | None = 100.0,
+        preview_radius: float | None = 80.0,
         crash_classifier: CrashClassifier | Mapping[str, Any] | None = None,
         task: str = _DEFAULT_TASK,
     ) -> None:
@@ -176,10 +176,13 @@ class HighwayEnv(gym.Env[Any, np.int64]):
         return out
 
     def _effect(self, a: int) -> tuple[Any, ...]:
-        """What action ``a`` does to the ego's targets (equal effects, equal futures)."""
-        ego = copy.copy(self.inner.vehicle)
+        """Where the road is and what action ``a`` does to the ego's targets (equal keys,
+        equal futures)."""
+        sim = self.inner
+        ego = copy.copy(sim.vehicle)
         ego.act(self._action_list[a])
-        return (float(ego.target_speed), ego.target_lane_index)
+        where = (id(sim.road), sim.steps, float(ego.position[0]), float(ego.position[1]))
+        return (*where, float(ego.target_speed), ego.target_lane_index)
 
     def _simulate(self, look: Lookahead, a: int) -> Label:
         self.stats["simulated"] += 1

@@ -9,11 +9,13 @@ Contents:
   copies it again, ``policy_step(name, dt)`` runs one meta-action for one policy period.
 * :func:`pruned_copy` -- the copy of an env's road with only the vehicles within a radius of
   the ego (the others cannot reach it within the look-ahead; pruning makes the copy and
-  every frame several times cheaper than on the full road).
+  every frame several times cheaper than on the full road), plus per lane the nearest
+  vehicle beyond the radius ahead and behind as a constant-speed ghost, so that the
+  vehicles near the edge still see their leader and follower.
 
 The vehicles keep their classes (``IDMVehicle`` with MOBIL lane changes, the ego's
 ``MDPVehicle``), so the copy predicts what highway-env will do; only the vehicles farther
-than the radius are missing. Nothing of the original road is changed.
+than the radius are missing or ghosts. Nothing of the original road is changed.
 
 Example:
     >>> import gymnasium as gym, highway_env
@@ -34,6 +36,8 @@ from typing import Any
 
 import numpy as np
 from highway_env.road.road import Road
+from highway_env.vehicle.behavior import IDMVehicle
+from highway_env.vehicle.kinematics import Vehicle
 from highway_env.vehicle.objects import Landmark
 
 __all__ = ["Lookahead", "LookaheadRoad", "pruned_copy"]
@@ -176,14 +180,44 @@ def _copy_road(road: Any, vehicles: list[Any], ego: Any, frame: float,
 
 def pruned_copy(sim: Any, radius: float | None) -> Lookahead:
     """A :class:`Lookahead` of highway-env env ``sim``'s road with the vehicles within
-    ``radius`` metres of the ego (``None``: all of them); ``sim`` is left untouched."""
+    ``radius`` metres of the ego (``None``: all of them); ``sim`` is left untouched.
+
+    In each lane, the nearest vehicle beyond the radius ahead of the ego and the nearest
+    behind it are kept as *ghosts* that change no lanes: the one ahead drives on at constant
+    speed, the one behind keeps its IDM car-following. Without them the vehicles near the edge of the copy would see an empty lane
+    ahead (or behind) and their IDM/MOBIL decisions -- a lane change the real traffic does
+    not make -- would differ from highway-env's.
+    """
     ego = sim.vehicle
     vehicles = sim.road.vehicles
+    ghosts: list[Any] = []
     if radius is not None:
         r2 = radius * radius
         pos = ego.position
-        vehicles = [v for v in vehicles
-                    if v is ego or float(np.sum((v.position - pos) ** 2)) <= r2]
+        inside, edge = [], {}
+        x0 = float(pos[0])
+        for v in vehicles:
+            if v is ego or float(np.sum((v.position - pos) ** 2)) <= r2:
+                inside.append(v)
+                continue
+            dx = float(v.position[0]) - x0
+            key = (v.lane_index, dx > 0)
+            best = edge.get(key)
+            if best is None or abs(dx) < abs(float(best.position[0]) - x0):
+                edge[key] = v
+        vehicles = inside
+        ghosts = list(edge.values())
     frequency = sim.config["simulation_frequency"]
     period = 1.0 / sim.config["policy_frequency"]
-    return _copy_road(sim.road, vehicles, ego, 1.0 / frequency, period)
+    look = _copy_road(sim.road, vehicles, ego, 1.0 / frequency, period)
+    x0 = float(ego.position[0])
+    for v in ghosts:
+        if float(v.position[0]) < x0 and isinstance(v, IDMVehicle):
+            ghost = IDMVehicle.create_from(v)  # a follower still brakes for who is ahead
+            ghost.road = look.road
+            ghost.enable_lane_change = False
+        else:
+            ghost = Vehicle(look.road, v.position.copy(), v.heading, v.speed)
+        ghost.check_collisions = v.check_collisions
+        look.road.vehicles.append(ghost)
+    return look
