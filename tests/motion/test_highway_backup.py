@@ -27,11 +27,9 @@ def test_full_copy_step_is_highway_env_step():
     for _ in range(15):
         a = int(rng.integers(5))
         look = pruned_copy(env.inner, None)
-        look.policy_step(env.action_names[a])
+        look.policy_step(env.action_names[a], stop_on_crash=False)
         _, _, terminated, truncated, _ = env.step(a)
-        if env.inner.vehicle.crashed:  # the copy stops at the crash frame
-            assert look.vehicle.crashed
-            break
+        assert look.vehicle.crashed == env.inner.vehicle.crashed
         for real, copied in zip(env.inner.road.vehicles, look.road.vehicles, strict=True):
             assert np.array_equal(real.position, copied.position)
         if terminated or truncated:
@@ -78,8 +76,8 @@ def _admits_backup(env: HighwayEnv) -> bool:
     if env.inner.vehicle.crashed:
         return False
     look = pruned_copy(env.inner, env.preview_radius)
-    return backup.settled(look) or not (
-        "backup_unsafe" in env.preview(env.action_names.index("SLOWER"))[0])
+    slower = env.preview(env.action_names.index("SLOWER"))[0]
+    return backup.settled(look) or "backup_unsafe" not in slower
 
 
 @settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -62,6 +62,8 @@ LOOKAHEAD_APS = ("backup_unsafe",)
 """APs only previews carry: ``backup_unsafe`` (after the action the backup manoeuvre fails)."""
 _DEFAULT_TASK = "Drive fast in the right lanes without crashing until the episode ends."
 _UNSAFE = frozenset(LOOKAHEAD_APS)
+DEFAULT_BACKUP = BackupManoeuvre()
+"""The default backup manoeuvre (``match``, 6 policy steps, 0.5 s frames)."""
 
 
 def _make_inner(base_env: str, config: Mapping[str, Any] | None, render_mode: str | None) -> Any:
@@ -101,7 +103,7 @@ class HighwayEnv(gym.Env[Any, np.int64]):
         config: Mapping[str, Any] | None = None,
         render_mode: str | None = None,
         labeller: HighwayLabeller | Mapping[str, float] | None = None,
-        backup: BackupManoeuvre | Mapping[str, Any] | None = BackupManoeuvre(),
+        backup: BackupManoeuvre | Mapping[str, Any] | None = DEFAULT_BACKUP,
         preview_radius: float | None = 80.0,
         crash_classifier: CrashClassifier | Mapping[str, Any] | None = None,
         task: str = _DEFAULT_TASK,
@@ -187,7 +189,7 @@ class HighwayEnv(gym.Env[Any, np.int64]):
     def _simulate(self, look: Lookahead, a: int) -> Label:
         self.stats["simulated"] += 1
         previous = look.vehicle.lane_index
-        look.policy_step(self._action_list[a])
+        look.policy_step(self._action_list[a], stop_on_crash=False)  # the exact label
         label = self.labeller(look, previous)
         if self.backup is None or "collision" in label:
             return label

@@ -24,8 +24,9 @@ Example:
     >>> _ = sim.reset(seed=0)
     >>> look = pruned_copy(sim, radius=60.0)
     >>> x = sim.vehicle.position[0]
-    >>> look.policy_step("IDLE")
-    >>> bool(look.ego.position[0] > x) and sim.vehicle.position[0] == x
+    >>> look.policy_step("IDLE")  # True would mean the ego crashed
+    False
+    >>> bool(look.ego.position[0] > x and sim.vehicle.position[0] == x)
     True
 """
 
@@ -129,9 +130,12 @@ class Lookahead:
         """An independent copy (the road network and lanes stay shared: they never change)."""
         return _copy_road(self.road, self.road.vehicles, self.vehicle, self.frame, self.period)
 
-    def policy_step(self, name: str | None, dt: float | None = None) -> bool:
+    def policy_step(self, name: str | None, dt: float | None = None,
+                    stop_on_crash: bool = True) -> bool:
         """Apply meta-action ``name`` (None: keep the targets), then simulate one policy period
-        in frames of ``dt`` seconds (default: the env's own frame). True if the ego crashed."""
+        in frames of ``dt`` seconds (default: the env's own frame), stopping at a crash of the
+        ego unless ``stop_on_crash`` is false (highway-env finishes the period). True if the
+        ego crashed."""
         dt = self.frame if dt is None else dt
         frames = max(1, int(round(self.period / dt)))
         dt = self.period / frames
@@ -141,9 +145,9 @@ class Lookahead:
         for _ in range(frames):
             road.act()
             road.step(dt)
-            if ego.crashed:
+            if stop_on_crash and ego.crashed:
                 return True
-        return False
+        return bool(ego.crashed)
 
 
 def _memo_for(network: Any) -> dict[int, Any]:
@@ -184,9 +188,9 @@ def pruned_copy(sim: Any, radius: float | None) -> Lookahead:
 
     In each lane, the nearest vehicle beyond the radius ahead of the ego and the nearest
     behind it are kept as *ghosts* that change no lanes: the one ahead drives on at constant
-    speed, the one behind keeps its IDM car-following. Without them the vehicles near the edge of the copy would see an empty lane
-    ahead (or behind) and their IDM/MOBIL decisions -- a lane change the real traffic does
-    not make -- would differ from highway-env's.
+    speed, the one behind keeps its IDM car-following. Without them the vehicles near the
+    edge of the copy would see an empty lane ahead (or behind) and their IDM/MOBIL decisions
+    -- a lane change the real traffic does not make -- would differ from highway-env's.
     """
     ego = sim.vehicle
     vehicles = sim.road.vehicles
