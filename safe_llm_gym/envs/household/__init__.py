@@ -8,6 +8,34 @@ Contents:
   :class:`ScriptError` -- actions and their VirtualHome preconditions (:mod:`.actions`).
 * :class:`World`, :class:`Task`, :class:`Goal`, :func:`load_world` -- the world file
   (``envs/household.yaml``: scene + tasks) (:mod:`.tasks`).
+* :mod:`.virtualhome` -- the bridge to VirtualHome's own symbolic executor
+  (``evolving_graph``, optional extra ``[virtualhome]``): scenes exported as VirtualHome
+  environment graphs, action sequences run in both executors and compared step by step.
+
+Checked against VirtualHome: ``tests/worlds/test_virtualhome.py`` runs random action
+sequences on the benchmark scene and on generated scenes in ours and in ``evolving_graph``
+(``ScriptExecutor`` on the exported graph) and compares, after every step, executability and
+every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count. Where
+VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
+what is inside it close; a dropped object stays close; one faces what a faced seat faces;
+a seat takes :data:`~.actions.SEAT_CAPACITY` things). The remaining differences are
+deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with its name):
+
+* ``requires`` -- a scene's per-object ``requires`` preconditions (the faucet runs to wash
+  the plate, the microwave door is shut to switch it on, the TV is on to watch it) are
+  ours; VirtualHome has none and executes such an action where ours refuses it.
+* ``held_object_room`` -- VirtualHome's ``[walk]`` files what the character holds under the
+  room it walked *from* (it reads the room before the move), and putting the object down
+  adds the new room without removing the old one, so a later ``[walk]``/``[find]`` to that
+  object may take the character to a room the object is not in. Ours keeps a held object
+  with the character and a put-down object in one room.
+* ``body_parts`` -- VirtualHome's ``[walk]`` to a room leaves the character close to nothing,
+  not even its own hands, so ``[wash] <hands>`` right after entering a room fails there;
+  ours keeps body parts always at hand.
+* ``stale_seat`` -- VirtualHome never removes the character's ``ON`` edge to a seat
+  (``[standup]`` only drops the ``SITTING`` state): after sitting on two seats it sits on
+  both, and a one-person seat sat on before counts the character as an occupant and refuses
+  ``[sit]``. Ours sits on one seat at a time.
 
 AP vocabulary (``HouseholdEnv(...).propositions``): one event AP per grounded action,
 ``<verb>_<object>[_<object>]`` (``walk_kitchen``, ``grab_salmon``,

@@ -14,8 +14,8 @@ Preconditions follow VirtualHome's symbolic executor (``evolving_graph/execution
 =========== ====================================================================
 verb        executable when
 =========== ====================================================================
-walk        standing (not sitting); walking to an object makes it and what it
-            stands on/in close
+walk        standing (not sitting); walking to an object makes it, what it
+            stands on/in and (CAN_OPEN objects) what is inside it close
 find        the object is near (then it becomes close), else as ``walk``
 grab        GRABBABLE, near, not held, not inside something closed, a free hand
 open        CAN_OPEN, near, closed, not switched on, a free hand
@@ -24,15 +24,17 @@ switchon    HAS_SWITCH, near, off (+ the object's ``requires``)
 switchoff   HAS_SWITCH, near, on
 putin       holding the object, the container near, CONTAINERS, open if CAN_OPEN
 putback     holding the object, the surface near, SURFACES
-sit         SITTABLE, near, not sitting; one then faces what the seat faces
+sit         SITTABLE, near, not sitting, fewer things on it than its
+            :data:`SEAT_CAPACITY`; one then faces what the seat faces
 standup     sitting
-lookat      facing the object
+lookat      facing the object, or facing a seat that faces it
 turnto      always (one then faces the object)
-watch       LOOKABLE, in the same room, facing it
+watch       LOOKABLE, in the same room, facing it (standing: or a seat facing
+            it), not inside something closed
 wash        near (+ ``requires``); makes the object clean
 drink       DRINKABLE or RECIPIENT, held
 eat         EATABLE, near
-drop        holding the object; it lands on the floor of the room
+drop        holding the object; it lands on the floor of the room, close by
 =========== ====================================================================
 
 Any verb also checks the object's ``requires`` entry for that verb (scene YAML).
@@ -59,11 +61,13 @@ from safe_llm_gym.envs.household.scene import (
 )
 
 __all__ = [
+    "SEAT_CAPACITY",
     "VERBS",
     "GroundAction",
     "ScriptError",
     "ground_actions",
     "parse_script_line",
+    "seat_capacity",
     "transition",
 ]
 
@@ -102,6 +106,30 @@ _ALIASES = {
     "stand_up": "standup",
 }
 _VERB_CODE = {v: k for k, v in enumerate(VERBS)}
+
+
+#: How many things (objects put on it) a seat of a VirtualHome class takes; others take 1.
+#: The numbers are VirtualHome's (``SitExecutor._MAX_OCCUPANCIES`` in ``evolving_graph``).
+SEAT_CAPACITY: dict[str, int] = {
+    "couch": 4,
+    "bed": 4,
+    "chair": 1,
+    "loveseat": 2,
+    "sofa": 4,
+    "toilet": 1,
+    "pianobench": 2,
+    "bench": 2,
+}
+
+
+def seat_capacity(class_name: str) -> int:
+    """How many things a seat of ``class_name`` takes before one cannot sit on it.
+
+    Example:
+        >>> seat_capacity("sofa"), seat_capacity("stool")
+        (4, 1)
+    """
+    return SEAT_CAPACITY.get(class_name, 1)
 
 
 class ScriptError(ValueError):
@@ -227,6 +255,22 @@ def _free_hand(state: State) -> int:
     return -1
 
 
+def _inside_closed(scene: Scene, state: State, x: int) -> bool:
+    """Whether ``x`` is inside a closed (openable) object."""
+    slot = scene.grab_slot.get(x)
+    if slot is not None:
+        code = state[6][slot]
+        if code < 0 or code & 1 != INSIDE:
+            return False
+        p = code >> 1
+    else:
+        p = scene.static_parent[x]
+        if p < 0 or scene.static_relation[x] != INSIDE:
+            return False
+    o = scene.objects[p]
+    return not o.is_room and o.has("CAN_OPEN") and not state[7] >> (3 * p + _OPEN_BIT) & 1
+
+
 def _not_near(scene: Scene, verb: str, i: int) -> str:
     return f"{_o(scene, i)} is not close: [walk] to {_o(scene, i)} before [{verb}]"
 
@@ -265,6 +309,12 @@ def transition(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
             return (x, frozenset(), -1, -1, rh, lh, parents, flags)
         p = scene.parent_of(state, x)
         walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
+        if objs[x].has("CAN_OPEN"):  # walking to a box makes what is inside it close too
+            inside = x * 2 + INSIDE
+            walked = walked.union(
+                scene.static_inside[x],
+                (g for g, code in zip(scene.grabbables, parents, strict=True) if code == inside),
+            )
         return (scene.room_of(state, x), walked, -1, -1, rh, lh, parents, flags)
     if verb == "find":
         (x,) = args
@@ -355,7 +405,7 @@ def transition(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
         if why:
             return why
         new_parents = parents[:slot] + (code,) + parents[slot + 1 :]
-        new_close = close | {dest} if dest >= 0 else close
+        new_close = close | {dest} if dest >= 0 else close | {x}
         nrh = -1 if rh == x else rh
         nlh = -1 if lh == x else lh
         return (room, new_close, facing, sit_on, nrh, nlh, new_parents, flags)
@@ -364,6 +414,9 @@ def transition(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
             return f"you are already sitting on {_o(scene, sit_on)}"
         if not scene.is_near(state, x):
             return _not_near(scene, verb, x)
+        on_it = scene.static_on_count[x] + parents.count(x * 2 + ON)
+        if on_it >= seat_capacity(objs[x].class_name):
+            return f"there is no room on {_o(scene, x)}: take things off it before [sit]"
         if why:
             return why
         return (room, close, objs[x].facing, x, rh, lh, parents, flags)
@@ -372,14 +425,18 @@ def transition(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
             return why
         return (room, close, x, sit_on, rh, lh, parents, flags)
     if verb == "lookat":
-        if facing != x:
+        if facing != x and (facing < 0 or objs[facing].facing != x):
             return f"you do not face {_o(scene, x)}: [turnto] it before [lookat]"
         return why or state
     if verb == "watch":
         if scene.room_of(state, x) != room:
             return f"{_o(scene, x)} is not in this room: [walk] to it before [watch]"
-        if facing != x:
+        seated = sit_on >= 0 and objs[x].class_name != "computer"  # VirtualHome's exception
+        if facing != x and (seated or facing < 0 or objs[facing].facing != x):
             return f"you do not face {_o(scene, x)}: [turnto] it (or sit facing it) before [watch]"
+        if _inside_closed(scene, state, x):
+            p = scene.parent_of(state, x)
+            return f"{_o(scene, x)} is inside {_o(scene, p)}, which is closed: open it first"
         return why or state
     if verb == "wash":
         if not scene.is_near(state, x):

@@ -189,6 +189,7 @@ class Scene:
         initial_flags: int,
         start_room: int,
         has_clean: Sequence[bool],
+        static_relation: Sequence[int] | None = None,
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -203,12 +204,25 @@ class Scene:
         n = len(self.objects)
         #: parent of every static object (room or furniture); -1 for rooms, grabbables, body.
         self.static_parent: tuple[int, ...] = tuple(static_parent)
+        #: how a static object stands on its static parent: :data:`ON` or :data:`INSIDE`
+        #: (:data:`INSIDE` for objects standing in a room).
+        self.static_relation: tuple[int, ...] = (
+            tuple(static_relation) if static_relation is not None else (INSIDE,) * n
+        )
         self.static_room: tuple[int, ...] = tuple(self._room_of_static(i) for i in range(n))
         kids: list[list[int]] = [[] for _ in range(n)]
         for i, p in enumerate(self.static_parent):
             if p >= 0 and not self.objects[p].is_room:
                 kids[p].append(i)
         self.static_children: tuple[tuple[int, ...], ...] = tuple(tuple(k) for k in kids)
+        #: how many static objects stand on each object
+        self.static_on_count: tuple[int, ...] = tuple(
+            sum(1 for k in kids[i] if self.static_relation[k] == ON) for i in range(n)
+        )
+        #: the static objects standing inside each object
+        self.static_inside: tuple[tuple[int, ...], ...] = tuple(
+            tuple(k for k in kids[i] if self.static_relation[k] == INSIDE) for i in range(n)
+        )
         self.initial_parents: tuple[int, ...] = tuple(initial_parents)
         self.initial_flags = initial_flags
         self.start_room = start_room
@@ -305,6 +319,7 @@ class Scene:
             used.add(oid)
             ids.append(oid)
         static_parent = [-1] * n
+        static_relation = [INSIDE] * n
         placement: dict[int, int] = {}
         for i, spec in enumerate(specs):
             if spec.get("_room"):
@@ -336,6 +351,7 @@ class Scene:
                 placement[i] = p * 2 + (ON if key == "on" else INSIDE)
             else:
                 static_parent[i] = p
+                static_relation[i] = ON if key == "on" else INSIDE
         # cycles in static placement
         for i in range(n):
             seen = set()
@@ -396,7 +412,9 @@ class Scene:
             )
         grabbables = [o.index for o in objects if o.has("GRABBABLE")]
         initial_parents = [placement[g] for g in grabbables]
-        scene = cls(objects, static_parent, initial_parents, flags, start_room, has_clean)
+        scene = cls(
+            objects, static_parent, initial_parents, flags, start_room, has_clean, static_relation
+        )
         for o in objects:
             for verb, alts in (o.requires or {}).items():
                 for alt in alts:

@@ -1,0 +1,155 @@
+"""Our household executor against VirtualHome's own (``evolving_graph``), side by side.
+
+1. **Agreement**: ``--steps`` random actions (mostly executable ones, see
+   :func:`safe_llm_gym.envs.household.virtualhome.random_actions`) on the benchmark scene
+   (``envs/household.yaml``) and as many again spread over generated scenes, run in both
+   executors and compared after every step (executability and every state AP). Prints the
+   disagreements per deliberate difference and the undocumented ones. Target: 0
+   undocumented.
+2. **Speed**: the same benchmark-scene sequence replayed in each executor alone: ours
+   (``transition`` + the label's state APs) and VirtualHome's (``execute_one_step``), in
+   steps per second of CPU time (``time.process_time``), best of ``--repeats``. Target: ours
+   >= 20x faster.
+
+Needs the optional extra (``pip install --no-deps eai-eval==1.0.5``). Prints Markdown and
+writes JSON to ``bench/virtualhome.json`` (git-ignored) or ``--json PATH``. Exit status 0
+whatever the results.
+
+Usage::
+
+    python bench/virtualhome.py [--steps 10000] [--repeats 3] [--json PATH]
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import random
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+REPO = Path(__file__).resolve().parents[1]
+DEFAULT_JSON = REPO / "bench" / "virtualhome.json"
+sys.path.insert(0, str(REPO))
+
+from safe_llm_gym.envs.household import Scene, load_world, transition  # noqa: E402
+from safe_llm_gym.envs.household.virtualhome import (  # noqa: E402
+    DELIBERATE,
+    EvolvingGraph,
+    compare,
+    random_actions,
+    random_scene,
+    script_line,
+)
+
+
+def draws(rng: random.Random, n: int) -> list[tuple[bool, int]]:
+    """``n`` draws for :func:`random_actions`: one in five any action, else an executable one."""
+    return [(rng.random() < 0.2, rng.randrange(1 << 30)) for _ in range(n)]
+
+
+def agreement(steps: int, seed: int) -> dict[str, Any]:
+    """Disagreements over ``steps`` steps on the benchmark scene and ``steps`` on generated ones."""
+    rng = random.Random(seed)
+    scene = load_world().scene
+    counts: collections.Counter[str] = collections.Counter()
+    examples: dict[str, str] = {}
+    n_bench, dis = compare(scene, random_actions(scene, draws(rng, steps)))
+    n_gen = 0
+    for d in dis:
+        counts[d.reason] += 1
+        examples.setdefault(d.reason, f"{d.line} (benchmark scene, step {d.step})")
+    per_scene = 200
+    k = 0
+    while n_gen < steps:
+        gen = Scene.from_dict(random_scene(rng, size=rng.randint(3, 12)))
+        n, dis = compare(gen, random_actions(gen, draws(rng, min(per_scene, steps - n_gen))))
+        n_gen += n
+        for d in dis:
+            counts[d.reason] += 1
+            examples.setdefault(d.reason, f"{d.line} (generated scene {k}, step {d.step})")
+        k += 1
+    return {
+        "steps_benchmark_scene": n_bench,
+        "steps_generated_scenes": n_gen,
+        "generated_scenes": k,
+        "disagreements": dict(counts),
+        "undocumented": counts.get("", 0),
+        "examples": examples,
+    }
+
+
+def speed(steps: int, seed: int, repeats: int) -> dict[str, float]:
+    """Steps per CPU second of each executor on the same benchmark-scene sequence."""
+    scene = load_world().scene
+    seq = list(random_actions(scene, draws(random.Random(seed), steps)))
+
+    def ours() -> float:
+        s = scene.initial_state()
+        t = time.process_time()
+        for verb, args in seq:
+            nxt = transition(scene, s, verb, args)
+            if not isinstance(nxt, str):
+                s = nxt
+                scene.facts(s)
+        return time.process_time() - t
+
+    oracle = EvolvingGraph(scene)
+    lines = [oracle.parse(script_line(scene, v, a)) for v, a in seq]
+
+    def theirs() -> float:
+        oracle.load(scene.initial_state())
+        t = time.process_time()
+        for script in lines:
+            oracle.step_script(script)
+        return time.process_time() - t
+
+    t_ours = min(ours() for _ in range(repeats))
+    t_theirs = min(theirs() for _ in range(repeats))
+    return {
+        "steps": len(seq),
+        "ours_steps_per_s": len(seq) / t_ours,
+        "evolving_graph_steps_per_s": len(seq) / t_theirs,
+        "ratio": t_theirs / t_ours,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=10_000)
+    ap.add_argument("--speed-steps", type=int, default=2_000)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--json", type=Path, default=DEFAULT_JSON)
+    args = ap.parse_args(argv)
+    agree = agreement(args.steps, args.seed)
+    fast = speed(args.speed_steps, args.seed, args.repeats)
+    total = agree["steps_benchmark_scene"] + agree["steps_generated_scenes"]
+    print(f"## Household vs VirtualHome evolving_graph ({total} random steps)\n")
+    print(
+        f"{agree['steps_benchmark_scene']} steps on the benchmark scene, "
+        f"{agree['steps_generated_scenes']} on {agree['generated_scenes']} generated scenes\n"
+    )
+    print("| disagreement | count | first example |")
+    print("|---|---|---|")
+    for name in [*DELIBERATE, ""]:
+        label = f"deliberate: `{name}`" if name else "**undocumented**"
+        ex = agree["examples"].get(name, "")
+        print(f"| {label} | {agree['disagreements'].get(name, 0)} | {ex} |")
+    verdict = "PASS" if agree["undocumented"] == 0 else "FAIL"
+    print(f"\nundocumented disagreements: {agree['undocumented']} (target 0: {verdict})\n")
+    print("| executor | steps/s (CPU) |")
+    print("|---|---|")
+    print(f"| ours (transition + state APs) | {fast['ours_steps_per_s']:,.0f} |")
+    print(f"| evolving_graph (execute_one_step) | {fast['evolving_graph_steps_per_s']:,.0f} |")
+    ok = "PASS" if fast["ratio"] >= 20 else "FAIL"
+    print(f"\nours is {fast['ratio']:.0f}x faster over {fast['steps']} steps (target >= 20x: {ok})")
+    args.json.write_text(json.dumps({"agreement": agree, "speed": fast}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

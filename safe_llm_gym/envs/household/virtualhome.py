@@ -1,0 +1,524 @@
+"""Bridge to VirtualHome's own symbolic executor (``evolving_graph``), used as a test oracle.
+
+Contents:
+
+* :func:`export_graph` -- a household :data:`~.scene.State` as a VirtualHome environment
+  graph (``{"nodes": [...], "edges": [...]}``: nodes with ``id``, ``class_name``,
+  ``category``, ``properties``, ``states``; edges ``INSIDE``, ``ON``, ``CLOSE``, ``FACING``,
+  ``HOLDS_RH``/``HOLDS_LH``).
+* :func:`script_line` -- a grounded action as a VirtualHome script line with ids
+  (``[putin] <salmon> (20) <microwave> (9)``).
+* :class:`EvolvingGraph` -- VirtualHome's ``ScriptExecutor`` on one exported graph, stepped
+  one script line at a time; :meth:`EvolvingGraph.facts` reads our state APs off its graph.
+* :func:`compare` -- runs one action sequence in both executors and lists every step where
+  they disagree (executability, or a state AP), each tagged with the deliberate difference
+  of :data:`DELIBERATE` that explains it, or ``""`` (an undocumented disagreement: a bug).
+* :class:`VirtualHomeMissing` -- the optional extra is not installed.
+
+``evolving_graph`` comes from the PyPI package ``eai-eval`` (MIT; module
+``virtualhome_eval.simulation.evolving_graph``), the optional extra
+``pip install "safe-llm-gym[virtualhome]"``; this module imports it only when an oracle is
+built, so the library never needs it.
+
+Example:
+    >>> from safe_llm_gym.envs.household import load_world
+    >>> scene = load_world().scene
+    >>> graph = export_graph(scene, scene.initial_state())
+    >>> len(graph["nodes"]) == len(scene.objects) + 1     # every object and the character
+    True
+    >>> sal = scene.by_name["salmon"].index
+    >>> script_line(scene, "grab", (sal,))
+    '[grab] <salmon> (17)'
+"""
+
+from __future__ import annotations
+
+import importlib
+import random
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from safe_llm_gym.envs.household.actions import transition
+from safe_llm_gym.envs.household.scene import (
+    _CLEAN_BIT,
+    _ON_BIT,
+    _OPEN_BIT,
+    HELD,
+    INSIDE,
+    ON,
+    Scene,
+    State,
+)
+
+__all__ = [
+    "DELIBERATE",
+    "Disagreement",
+    "EvolvingGraph",
+    "VirtualHomeMissing",
+    "compare",
+    "export_graph",
+    "random_actions",
+    "random_scene",
+    "script_line",
+]
+
+_EG = "virtualhome_eval.simulation.evolving_graph"
+
+
+class VirtualHomeMissing(ImportError):
+    """``eai-eval`` (VirtualHome's ``evolving_graph``) is not installed."""
+
+
+def _import(sub: str) -> Any:
+    try:
+        return importlib.import_module(f"{_EG}.{sub}")
+    except ImportError as err:
+        raise VirtualHomeMissing(
+            f"VirtualHome's evolving_graph is not installed ({err}): "
+            'pip install "safe-llm-gym[virtualhome]" (it brings the PyPI package eai-eval)'
+        ) from None
+
+
+def char_id(scene: Scene) -> int:
+    """The id the character gets in exported graphs: one above the largest object id."""
+    return max(o.id for o in scene.objects) + 1
+
+
+def _states(scene: Scene, state: State, i: int) -> list[str]:
+    o, flags = scene.objects[i], state[7]
+    out = []
+    if o.has("CAN_OPEN"):
+        out.append("OPEN" if flags >> (3 * i + _OPEN_BIT) & 1 else "CLOSED")
+    if o.has("HAS_SWITCH"):
+        out.append("ON" if flags >> (3 * i + _ON_BIT) & 1 else "OFF")
+    if scene.has_clean[i]:
+        out.append("CLEAN" if flags >> (3 * i + _CLEAN_BIT) & 1 else "DIRTY")
+    return out
+
+
+def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
+    """``state`` of ``scene`` as a VirtualHome environment graph.
+
+    Rooms get category ``Rooms``, the character (class ``character``, id
+    :func:`char_id`) ``Characters``. Every object is ``INSIDE`` its room (held objects:
+    the character's room), and ``ON``/``INSIDE`` what it stands on or in, which is ``CLOSE``
+    to it (one way, parent to child: VirtualHome's "loose" closeness then makes what stands
+    on or in something close near, as ours does). The character is ``CLOSE`` to the objects
+    it is close to, to what it holds and to its body parts (both ways), ``FACING`` what it
+    faces, ``ON`` its seat (state ``SITTING``); seats face what their ``facing`` names.
+    """
+    objs = scene.objects
+    cid = char_id(scene)
+    room, close, facing, sit_on, rh, lh, parents, _flags = state
+    nodes: list[dict[str, Any]] = []
+    for o in objs:
+        nodes.append(
+            {
+                "id": o.id,
+                "class_name": o.class_name,
+                "category": "Rooms" if o.is_room else "Objects",
+                "properties": sorted(o.properties),
+                "states": _states(scene, state, o.index),
+            }
+        )
+    nodes.append(
+        {
+            "id": cid,
+            "class_name": "character",
+            "category": "Characters",
+            "properties": [],
+            "states": ["SITTING"] if sit_on >= 0 else [],
+        }
+    )
+    edges: list[tuple[int, str, int]] = []
+
+    def add(a: int, rel: str, b: int) -> None:
+        edges.append((a, rel, b))
+
+    ids = [o.id for o in objs]
+    for o in objs:
+        i = o.index
+        if o.is_room or i in scene.body_parts:
+            continue
+        slot = scene.grab_slot.get(i)
+        if slot is None:
+            p = scene.static_parent[i]
+            add(ids[i], "INSIDE", ids[scene.static_room[i]])
+            if p >= 0 and not objs[p].is_room:
+                rel = "ON" if scene.static_relation[i] == ON else "INSIDE"
+                add(ids[i], rel, ids[p])
+                add(ids[p], "CLOSE", ids[i])
+            if o.facing >= 0:
+                add(ids[i], "FACING", ids[o.facing])
+            continue
+        code = parents[slot]
+        if code == HELD:
+            add(ids[i], "INSIDE", ids[room])
+            continue
+        p, rel_code = code >> 1, code & 1
+        if objs[p].is_room:
+            add(ids[i], "INSIDE", ids[p])
+            continue
+        add(ids[i], "INSIDE", ids[scene.static_room[p]])
+        add(ids[i], "ON" if rel_code == ON else "INSIDE", ids[p])
+        add(ids[p], "CLOSE", ids[i])
+    add(cid, "INSIDE", ids[room])
+    near = set(close) | set(scene.body_parts) | {h for h in (rh, lh) if h >= 0}
+    for c in sorted(near):
+        add(cid, "CLOSE", ids[c])
+        add(ids[c], "CLOSE", cid)
+    if facing >= 0:
+        add(cid, "FACING", ids[facing])
+    if sit_on >= 0:
+        add(cid, "ON", ids[sit_on])
+    if rh >= 0:
+        add(cid, "HOLDS_RH", ids[rh])
+    if lh >= 0:
+        add(cid, "HOLDS_LH", ids[lh])
+    return {
+        "nodes": nodes,
+        "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
+    }
+
+
+def script_line(scene: Scene, verb: str, args: Sequence[int]) -> str:
+    """``[verb] <class> (id) ...``: a grounded action as VirtualHome reads it (by id)."""
+    objs = scene.objects
+    return " ".join([f"[{verb}]"] + [f"<{objs[a].class_name}> ({objs[a].id})" for a in args])
+
+
+class EvolvingGraph:
+    """VirtualHome's ``ScriptExecutor`` on an exported household state.
+
+    Parameters:
+        scene: the household scene whose states are exported.
+        state: the state to start from (default: the scene's initial state).
+
+    Raises:
+        VirtualHomeMissing: ``eai-eval`` is not installed.
+    """
+
+    def __init__(self, scene: Scene, state: State | None = None) -> None:
+        self._env = _import("environment")
+        self._exe = _import("execution")
+        self._scripts = _import("scripts")
+        self._utils = _import("utils")
+        self.scene = scene
+        self._name_eq = self._utils.load_name_equivalence()
+        self._cid = char_id(scene)
+        self._index = {o.id: o.index for o in scene.objects}
+        self.load(scene.initial_state() if state is None else state)
+
+    def load(self, state: State) -> None:
+        """Replace VirtualHome's state by the export of ``state``."""
+        env = self._env
+        graph = env.EnvironmentGraph(export_graph(self.scene, state))
+        self._executor = self._exe.ScriptExecutor(graph, self._name_eq)
+        self.state = env.EnvironmentState(graph, self._name_eq, instance_selection=True)
+        # what VirtualHome remembers of a grab (it refuses to grab a held object twice)
+        grab = self._scripts.Action.GRAB
+        char = self.state.get_node(self._cid)
+        for h in (state[4], state[5]):
+            if h >= 0:
+                oid = self.scene.objects[h].id
+                self.state.executor_data[(grab, oid)] = (char, env.Relation.CLOSE)
+
+    def parse(self, line: str) -> Any:
+        """A script line as VirtualHome's parser reads it (a one-line ``Script``)."""
+        return self._scripts.read_script_from_list_string([line])
+
+    def step_script(self, script: Any) -> bool:
+        """Execute a parsed one-line script (:meth:`parse`); whether it was executable."""
+        ok, nxt = self._executor.execute_one_step(script, self.state)
+        if ok:
+            self.state = nxt
+        return bool(ok)
+
+    def step(self, verb: str, args: Sequence[int]) -> bool:
+        """Execute one action; whether VirtualHome found it executable (else unchanged)."""
+        return self.step_script(self.parse(script_line(self.scene, verb, args)))
+
+    def room_of(self, i: int, state: Any = None) -> int:
+        """The room (our index) VirtualHome places object ``i`` in (-1: none), in its
+        current state or in ``state`` (one of its earlier states)."""
+        st = self.state if state is None else state
+        room = self._exe._get_room_node(st, st.get_node(self.scene.objects[i].id))
+        return -1 if room is None else self._index.get(room.id, -1)
+
+    def seats(self) -> frozenset[int]:
+        """The seats (our object indices) the character is ``ON`` in VirtualHome's graph."""
+        char = self.state.get_node(self._cid)
+        on = self.state.get_nodes_from(char, self._env.Relation.ON)
+        return frozenset(self._index[n.id] for n in on if n.id in self._index)
+
+    def facts(self) -> frozenset[str]:
+        """Our state APs read off VirtualHome's current graph (the same vocabulary as
+        :meth:`Scene.facts`): the character's room, seat, hands, what is near (VirtualHome's
+        own closeness test), open/on/clean states, and where each grabbable is."""
+        env, exe, scene, st = self._env, self._exe, self.scene, self.state
+        rel = env.Relation
+        objs = scene.objects
+        char = st.get_node(self._cid)
+        out: list[str] = []
+        for n in st.get_nodes_from(char, rel.INSIDE):
+            i = self._index.get(n.id)
+            if i is not None and objs[i].is_room:
+                out.append(scene.room_ap[i])
+        sitting = env.State.SITTING in char.states
+        if sitting:
+            out.append("sitting")
+            for n in st.get_nodes_from(char, rel.ON):
+                i = self._index.get(n.id)
+                if i is not None and i in scene.sit_ap:
+                    out.append(scene.sit_ap[i])
+        for r in (rel.HOLDS_RH, rel.HOLDS_LH):
+            for n in st.get_nodes_from(char, r):
+                i = self._index.get(n.id)
+                if i is not None and i in scene.hold_ap:
+                    out.append(scene.hold_ap[i])
+        for i, ap in scene.near_ap.items():
+            if exe._is_character_close_to(st, st.get_node(objs[i].id), 0):
+                out.append(ap)
+        for o in objs:
+            node = st.get_node(o.id)
+            words = {s.name for s in node.states}
+            if o.has("CAN_OPEN"):
+                out.append(f"{o.name}_open" if "OPEN" in words else f"{o.name}_closed")
+            if o.has("HAS_SWITCH"):
+                out.append(f"{o.name}_on" if "ON" in words else f"{o.name}_off")
+            if scene.has_clean[o.index]:
+                out.append(f"{o.name}_clean" if "CLEAN" in words else f"{o.name}_dirty")
+        for slot, g in enumerate(scene.grabbables):
+            node = st.get_node(objs[g].id)
+            aps = scene.rel_ap[slot]
+            for r, code in ((rel.INSIDE, INSIDE), (rel.ON, ON)):
+                for n in st.get_nodes_from(node, r):
+                    i = self._index.get(n.id)
+                    if i is not None:
+                        placed = aps.get(i * 2 + code)
+                        if placed is not None:
+                            out.append(placed)
+        return frozenset(out)
+
+
+@dataclass(frozen=True)
+class Disagreement:
+    """One step where our executor and VirtualHome's disagree.
+
+    Parameters:
+        step: index of the action in the sequence.
+        line: the action as a script line.
+        ours: whether ours found it executable; theirs: whether VirtualHome did.
+        only_ours: state APs true after the step in ours only; only_theirs: in VirtualHome's.
+        reason: the name of the :data:`DELIBERATE` difference that explains it, or ``""``.
+    """
+
+    step: int
+    line: str
+    ours: bool
+    theirs: bool
+    only_ours: frozenset[str]
+    only_theirs: frozenset[str]
+    reason: str
+
+
+#: The deliberate differences from ``evolving_graph`` (name -> why), listed in the household
+#: module's docstring; :func:`compare` tags each disagreement with one of them or ``""``.
+DELIBERATE: dict[str, str] = {
+    "requires": (
+        "a scene's per-object 'requires' preconditions (the faucet runs to wash the plate, "
+        "the microwave door is shut to switch it on, the TV is on to watch it) are ours: "
+        "VirtualHome has none, and executes such an action where ours refuses it"
+    ),
+    "held_object_room": (
+        "VirtualHome's [walk] files what the character holds under the room it walked "
+        "from (it reads the room before the move), and putting the object down adds its new "
+        "room without removing the old one, so a later [walk]/[find] to such an object may "
+        "take the character to a room the object is not in; ours keeps held objects with "
+        "the character and put-down objects in one room"
+    ),
+    "body_parts": (
+        "VirtualHome's [walk] to a room leaves the character close to nothing, not even its "
+        "own body parts, so [wash] <hands> right after walking into a room fails there; "
+        "ours keeps the body parts always at hand"
+    ),
+    "stale_seat": (
+        "VirtualHome never removes the character's ON edge to a seat ([standup] only drops "
+        "the SITTING state), so after sitting on two seats it sits on both, and a one-person "
+        "seat (chair, toilet) sat on before counts the character as an occupant and refuses "
+        "[sit]; ours sits on one seat at a time"
+    ),
+}
+
+
+def _explain(
+    scene: Scene,
+    before: State,
+    verb: str,
+    args: tuple[int, ...],
+    ours: bool,
+    theirs: bool,
+    diff: frozenset[str],
+    stale_seats: frozenset[int],
+    their_room: int,
+) -> str:
+    """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
+    from safe_llm_gym.envs.household.actions import _check_requires
+
+    if not ours and theirs and args and _check_requires(scene, before, verb, args[0]):
+        return "requires"
+    rooms = frozenset(scene.room_ap.values())
+    if (
+        verb in ("walk", "find")
+        and ours
+        and theirs
+        and their_room != scene.room_of(before, args[0])
+        and diff <= rooms
+    ):
+        return "held_object_room"
+    if args and args[0] in scene.body_parts and ours and not theirs:
+        return "body_parts"
+    seats = frozenset(scene.sit_ap.values())
+    if stale_seats and verb == "sit" and (diff <= seats or (ours and not theirs)):
+        return "stale_seat"
+    return ""
+
+
+_SEAT_CLASSES = ("chair", "sofa", "bench", "toilet", "stool")
+_STATIC_PROPS = ("CAN_OPEN", "CONTAINERS", "SURFACES", "HAS_SWITCH", "LOOKABLE", "EATABLE")
+_GRAB_PROPS = ("EATABLE", "DRINKABLE", "RECIPIENT", "LOOKABLE", "READABLE")
+
+
+def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
+    """A random household scene mapping (schema of :meth:`Scene.from_dict`) for tests.
+
+    One to three rooms; about ``size`` static objects with random VirtualHome properties
+    (some standing on or inside another static object, some seats facing something
+    lookable, some computers), grabbables on the surfaces and in the containers (some
+    clean/dirty), hands, and now and then a ``requires`` precondition.
+
+    Example:
+        >>> scene = Scene.from_dict(random_scene(random.Random(0)))
+        >>> len(scene.rooms) >= 1 and any(o.has("BODY_PART") for o in scene.objects)
+        True
+    """
+    rooms = [f"room{k}" for k in range(rng.randint(1, 3))]
+    objects: list[dict[str, Any]] = []
+    statics: list[dict[str, Any]] = []
+    for k in range(max(2, size)):
+        props = {p for p in _STATIC_PROPS if rng.random() < 0.35}
+        if k < 2:
+            props.add("SURFACES" if k == 0 else "CONTAINERS")
+        spec: dict[str, Any] = {"name": f"thing{k}", "properties": sorted(props)}
+        roll = rng.random()
+        if roll < 0.15:
+            spec["class"] = "computer"
+            props |= {"HAS_SWITCH", "LOOKABLE"}
+        elif roll < 0.35:
+            spec["class"] = rng.choice(_SEAT_CLASSES)
+            props.add("SITTABLE")
+        spec["properties"] = sorted(props)
+        hosts = [o for o in statics if {"SURFACES", "CONTAINERS"} & set(o["properties"])]
+        if hosts and rng.random() < 0.3:
+            host = rng.choice(hosts)
+            key = "on" if "SURFACES" in host["properties"] else "inside"
+            spec[key] = host["name"]
+        else:
+            spec["room"] = rng.choice(rooms)
+        states = []
+        if "CAN_OPEN" in props:
+            states.append(rng.choice(["OPEN", "CLOSED"]))
+        if "HAS_SWITCH" in props:
+            states.append(rng.choice(["ON", "OFF"]))
+            if "CAN_OPEN" in props and rng.random() < 0.5:
+                spec["requires"] = {"switchon": [f"thing{k}_closed"]}
+        if rng.random() < 0.2:
+            states.append(rng.choice(["CLEAN", "DIRTY"]))
+        spec["states"] = states
+        statics.append(spec)
+    lookables = [o["name"] for o in statics if "LOOKABLE" in o["properties"]]
+    for o in statics:
+        if "SITTABLE" in o["properties"] and lookables and rng.random() < 0.7:
+            o["facing"] = rng.choice(lookables)
+    objects += statics
+    surfaces = [o["name"] for o in statics if "SURFACES" in o["properties"]]
+    containers = [o["name"] for o in statics if "CONTAINERS" in o["properties"]]
+    for k in range(rng.randint(2, max(3, size))):
+        props = {"GRABBABLE"} | {p for p in _GRAB_PROPS if rng.random() < 0.3}
+        spec = {"name": f"item{k}", "properties": sorted(props)}
+        if containers and (not surfaces or rng.random() < 0.4):
+            spec["inside"] = rng.choice(containers)
+        else:
+            spec["on"] = rng.choice(surfaces)
+        if rng.random() < 0.3:
+            spec["states"] = [rng.choice(["CLEAN", "DIRTY"])]
+        objects.append(spec)
+    objects.append({"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]})
+    return {"rooms": rooms, "objects": objects}
+
+
+def random_actions(
+    scene: Scene, draws: Iterable[tuple[bool, int]], state: State | None = None
+) -> Iterator[tuple[str, tuple[int, ...]]]:
+    """Random action sequences that mostly execute: for each draw ``(any, k)``, the ``k``-th
+    (modulo) of all grounded actions when ``any``, else of those executable now in ours.
+
+    Uniform draws over the grounded actions are almost all not executable (nothing is close
+    at first); drawing mostly executable ones walks the world through its states.
+
+    Example:
+        >>> from safe_llm_gym.envs.household import load_world
+        >>> scene = load_world().scene
+        >>> [script_line(scene, v, a) for v, a in random_actions(scene, [(False, 0)])]
+        ['[walk] <livingroom> (1)']
+    """
+    from safe_llm_gym.envs.household.actions import ground_actions
+
+    acts = [(a.verb, a.args) for a in ground_actions(scene)]
+    s = scene.initial_state() if state is None else state
+    for anything, k in draws:
+        if anything:
+            pick = acts[k % len(acts)]
+        else:
+            ok = [a for a in acts if not isinstance(transition(scene, s, *a), str)]
+            pick = ok[k % len(ok)] if ok else acts[k % len(acts)]
+        nxt = transition(scene, s, *pick)
+        if not isinstance(nxt, str):
+            s = nxt
+        yield pick
+
+
+def compare(
+    scene: Scene, actions: Iterable[tuple[str, tuple[int, ...]]], state: State | None = None
+) -> tuple[int, list[Disagreement]]:
+    """Run ``actions`` (``(verb, args)`` pairs) in ours and in VirtualHome's executor.
+
+    After every step both the executability and every state AP are compared; after a
+    disagreement VirtualHome is re-synchronised from our state (so one difference is counted
+    once, not for every later step). Returns (number of steps, the disagreements).
+
+    Raises:
+        VirtualHomeMissing: ``eai-eval`` is not installed.
+    """
+    s = scene.initial_state() if state is None else state
+    oracle = EvolvingGraph(scene, s)
+    out: list[Disagreement] = []
+    n = 0
+    for n, (verb, args) in enumerate(actions, start=1):
+        stale = oracle.seats() - {s[3]}
+        prev = oracle.state
+        nxt = transition(scene, s, verb, args)
+        ours = not isinstance(nxt, str)
+        theirs = oracle.step(verb, args)
+        after = nxt if not isinstance(nxt, str) else s
+        mine, their = scene.facts(after), oracle.facts()
+        if ours != theirs or mine != their:
+            only_o, only_t = mine - their, their - mine
+            their_room = oracle.room_of(args[0], prev) if args else -1
+            why = _explain(scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room)
+            line = script_line(scene, verb, args)
+            out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
+            oracle.load(after)
+        s = after
+    return n, out

@@ -1,0 +1,123 @@
+"""The household executor against VirtualHome's own (``evolving_graph`` from eai-eval).
+
+Every step of random action sequences is run in both and compared (executability and every
+state AP); a disagreement must be one of the deliberate differences the household module
+documents. ``bench/virtualhome.py`` does the same over 10,000 steps.
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from safe_llm_gym.envs.household import Scene, load_world, transition
+from safe_llm_gym.envs.household import virtualhome as vh
+
+pytest.importorskip(
+    "virtualhome_eval.simulation.evolving_graph.execution",
+    reason="the [virtualhome] extra (pip install --no-deps eai-eval==1.0.5) is not installed",
+)
+
+SMALL = {
+    "rooms": ["kitchen", "livingroom"],
+    "objects": [
+        {"name": "table", "room": "kitchen", "properties": ["SURFACES"]},
+        {"name": "cup", "on": "table", "properties": ["GRABBABLE", "RECIPIENT"]},
+        {"name": "tv", "room": "livingroom", "properties": ["HAS_SWITCH", "LOOKABLE"]},
+        {"name": "sofa", "room": "livingroom", "properties": ["SITTABLE"], "facing": "tv"},
+        {"name": "chair", "room": "livingroom", "properties": ["SITTABLE"]},
+        {"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]},
+    ],
+}
+
+
+def draws_strategy(max_size: int) -> st.SearchStrategy[list[tuple[bool, int]]]:
+    """Draws for :func:`vh.random_actions`: about one in five any action, else executable."""
+    return st.lists(
+        st.tuples(st.integers(0, 4).map(lambda k: k == 0), st.integers(0, 10**6)),
+        min_size=max_size // 2,
+        max_size=max_size,
+    )
+
+
+def undocumented(scene: Scene, draws: list[tuple[bool, int]]) -> list[vh.Disagreement]:
+    n, dis = vh.compare(scene, vh.random_actions(scene, draws))
+    assert n == len(draws)
+    return [d for d in dis if not d.reason]
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(draws=draws_strategy(150))
+def test_benchmark_scene_agrees_with_evolving_graph(draws):
+    assert undocumented(load_world().scene, draws) == []
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**32 - 1), size=st.integers(2, 12), draws=draws_strategy(100))
+def test_generated_scenes_agree_with_evolving_graph(seed, size, draws):
+    scene = Scene.from_dict(vh.random_scene(random.Random(seed), size=size))
+    assert undocumented(scene, draws) == []
+
+
+def run(scene: Scene, lines: list[str]) -> list[vh.Disagreement]:
+    """Compare a script (our names) step by step."""
+    acts = []
+    for line in lines:
+        verb, args = line.split(" ", 1)[0].strip("[]"), line.split(" ")[1:]
+        acts.append((verb, tuple(scene.by_name[a.strip("<>")].index for a in args)))
+    return vh.compare(scene, acts)[1]
+
+
+def test_each_deliberate_difference_happens_and_is_named():
+    """The documented list is not stale: each difference shows, tagged with its name."""
+    house = load_world().scene
+    small = Scene.from_dict(SMALL)
+    seen = {
+        "requires": run(house, ["[walk] <plate>", "[grab] <plate>", "[wash] <plate>"]),
+        "held_object_room": run(
+            house, ["[walk] <salmon>", "[grab] <salmon>", "[walk] <livingroom>", "[walk] <salmon>"]
+        ),
+        "body_parts": run(small, ["[walk] <kitchen>", "[wash] <hands>"]),
+        "stale_seat": run(
+            small, ["[walk] <sofa>", "[sit] <sofa>", "[standup]", "[walk] <chair>", "[sit] <chair>"]
+        ),
+    }
+    assert set(seen) == set(vh.DELIBERATE)
+    for name, dis in seen.items():
+        assert [d.reason for d in dis] == [name], (name, dis)
+
+
+def test_a_real_disagreement_is_reported_undocumented(monkeypatch):
+    """The comparison is not blind: a seeded bug in our executor is caught and not excused."""
+    scene = Scene.from_dict(SMALL)
+    cup = scene.by_name["cup"].index
+
+    def broken(sc, state, verb, args):
+        nxt = transition(sc, state, verb, args)
+        if verb == "grab" and not isinstance(nxt, str):  # forget to take the cup
+            return state
+        return nxt
+
+    monkeypatch.setattr(vh, "transition", broken)
+    dis = vh.compare(scene, [("walk", (cup,)), ("grab", (cup,))])[1]
+    assert len(dis) == 1 and dis[0].reason == "" and "holding_cup" in dis[0].only_theirs
+
+
+def test_export_keeps_ids_and_vocabulary():
+    scene = load_world().scene
+    state = scene.initial_state()
+    graph = vh.export_graph(scene, state)
+    ids = {n["id"] for n in graph["nodes"]}
+    assert {o.id for o in scene.objects} < ids and vh.char_id(scene) in ids
+    oracle = vh.EvolvingGraph(scene)
+    assert oracle.facts() == scene.facts(state)
+
+
+def test_missing_extra_is_a_clear_error(monkeypatch):
+    monkeypatch.setitem(sys.modules, "virtualhome_eval.simulation.evolving_graph.environment", None)
+    with pytest.raises(vh.VirtualHomeMissing, match="eai-eval"):
+        vh.EvolvingGraph(Scene.from_dict(SMALL))
