@@ -6,7 +6,12 @@
    executors and compared after every step (executability and every state AP). Prints the
    disagreements per deliberate difference and the undocumented ones. Target: 0
    undocumented.
-2. **Speed**: the same benchmark-scene sequence replayed in each executor alone: ours
+2. **Programs**: the 518 VirtualHome programs eai-eval ships, each on its own initial graph
+   (``HouseholdEnv(scene=graph)``) and in ``evolving_graph``: how many execute to the end in
+   each, and, where both do, whether the final states agree on every state AP of our labels
+   (and on all but the ``near_*`` ones). Target: ours >= evolving_graph's count; agreement on
+   100 % of the programs both execute. ``--programs 0`` skips it.
+3. **Speed**: the same benchmark-scene sequence replayed in each executor alone: ours
    (``transition`` + the label's state APs) and VirtualHome's (``execute_one_step``), in
    steps per second of CPU time (``time.process_time``), best of ``--repeats``. Target: ours
    >= 20x faster.
@@ -35,14 +40,22 @@ REPO = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = REPO / "bench" / "virtualhome.json"
 sys.path.insert(0, str(REPO))
 
-from safe_llm_gym.envs.household import Scene, load_world, transition  # noqa: E402
+from safe_llm_gym.envs.household import (  # noqa: E402
+    HouseholdEnv,  # noqa: E402
+    Scene,
+    load_world,
+    transition,
+)
+from safe_llm_gym.envs.household.graph import read_env_graph, read_program, replay  # noqa: E402
 from safe_llm_gym.envs.household.virtualhome import (  # noqa: E402
     DELIBERATE,
     EvolvingGraph,
     compare,
+    program_pairs,
     random_actions,
     random_scene,
     script_line,
+    vh_line,
 )
 
 
@@ -79,6 +92,44 @@ def agreement(steps: int, seed: int) -> dict[str, Any]:
         "disagreements": dict(counts),
         "undocumented": counts.get("", 0),
         "examples": examples,
+    }
+
+
+def programs(limit: int) -> dict[str, Any]:
+    """The VirtualHome programs in both executors (the first ``limit`` of them)."""
+    pairs = program_pairs()[:limit]
+    ours_ok = theirs_ok = both = agree_all = agree_objects = 0
+    first_failure: collections.Counter[str] = collections.Counter()
+    for txt, graphs in pairs:
+        prog = read_program(txt)
+        graph = read_env_graph(graphs)
+        env = HouseholdEnv(task=prog.title or txt.stem, scene=graph, goal={}, info_text=False)
+        env.reset()
+        done, why = replay(env, prog.lines)
+        ours = done == len(prog.lines)
+        ours_ok += ours
+        if not ours:
+            verb = prog.lines[done].split("]")[0].strip("[").lower()
+            first_failure[f"[{verb}]: {why.split(':')[0][:50]}"] += 1
+        oracle = EvolvingGraph(env.scene)
+        oracle.load_graph(graph)
+        theirs = all(oracle.step_script(oracle.parse(vh_line(line))) for line in prog.lines)
+        theirs_ok += theirs
+        if ours and theirs:
+            both += 1
+            mine, their = env.facts, oracle.facts()
+            agree_all += mine == their
+            agree_objects += {a for a in mine if not a.startswith("near_")} == {
+                a for a in their if not a.startswith("near_")
+            }
+    return {
+        "programs": len(pairs),
+        "ours_executed": ours_ok,
+        "evolving_graph_executed": theirs_ok,
+        "both_executed": both,
+        "final_states_agree": agree_all,
+        "final_states_agree_but_near": agree_objects,
+        "our_first_failures": dict(first_failure.most_common(12)),
     }
 
 
@@ -121,12 +172,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=10_000)
     ap.add_argument("--speed-steps", type=int, default=2_000)
+    ap.add_argument("--programs", type=int, default=518, help="how many programs (0: none)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", type=Path, default=DEFAULT_JSON)
     args = ap.parse_args(argv)
     agree = agreement(args.steps, args.seed)
     fast = speed(args.speed_steps, args.seed, args.repeats)
+    progs = programs(args.programs) if args.programs else {}
     total = agree["steps_benchmark_scene"] + agree["steps_generated_scenes"]
     print(f"## Household vs VirtualHome evolving_graph ({total} random steps)\n")
     print(
@@ -147,7 +200,25 @@ def main(argv: list[str] | None = None) -> int:
     print(f"| evolving_graph (execute_one_step) | {fast['evolving_graph_steps_per_s']:,.0f} |")
     ok = "PASS" if fast["ratio"] >= 20 else "FAIL"
     print(f"\nours is {fast['ratio']:.0f}x faster over {fast['steps']} steps (target >= 20x: {ok})")
-    args.json.write_text(json.dumps({"agreement": agree, "speed": fast}, indent=2))
+    if progs:
+        print(f"\n## VirtualHome programs ({progs['programs']}, each on its own initial graph)\n")
+        print("| | count |")
+        print("|---|---|")
+        print(f"| execute to the end in evolving_graph | {progs['evolving_graph_executed']} |")
+        print(f"| execute to the end in ours | {progs['ours_executed']} |")
+        print(
+            f"| both: final states agree on every label AP | {progs['final_states_agree']} "
+            f"of {progs['both_executed']} |"
+        )
+        print(
+            f"| both: final states agree on every label AP but near_* | "
+            f"{progs['final_states_agree_but_near']} of {progs['both_executed']} |"
+        )
+        print("\nwhere ours stops first (verb: reason):\n")
+        for k, v in progs["our_first_failures"].items():
+            print(f"* {v} x {k}")
+    out = {"agreement": agree, "speed": fast, "programs": progs}
+    args.json.write_text(json.dumps(out, indent=2))
     return 0
 
 

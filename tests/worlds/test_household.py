@@ -209,7 +209,7 @@ def test_virtualhome_semantics():
 def test_script_parsing_ids_and_aliases():
     assert parse_script_line("[Walk] <kitchen> (1)") == ("walk", (("kitchen", 1),))
     assert parse_script_line("[PutIn] <salmon> (1.20) <microwave>") == (
-        "putin", (("salmon", 1), ("microwave", None)))
+        "putin", (("salmon", 20), ("microwave", None)))
     assert parse_script_line("[puton] <book> <desk>")[0] == "putback"
     assert parse_script_line("[StandUp]") == ("standup", ())
     with pytest.raises(ScriptError, match="takes 2 object"):

@@ -7,6 +7,7 @@ documents. ``bench/virtualhome.py`` does the same over 10,000 steps.
 
 from __future__ import annotations
 
+import json
 import random
 import sys
 
@@ -14,7 +15,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from safe_llm_gym.envs.household import Scene, load_world, transition
+from safe_llm_gym.envs.household import HouseholdEnv, Scene, SceneError, load_world, transition
 from safe_llm_gym.envs.household import virtualhome as vh
 
 pytest.importorskip(
@@ -121,3 +122,67 @@ def test_missing_extra_is_a_clear_error(monkeypatch):
     monkeypatch.setitem(sys.modules, "virtualhome_eval.simulation.evolving_graph.environment", None)
     with pytest.raises(vh.VirtualHomeMissing, match="eai-eval"):
         vh.EvolvingGraph(Scene.from_dict(SMALL))
+
+
+# ---------------------------------------------------------------- VirtualHome graphs in
+
+
+def programs_with_graphs(k: int) -> list[tuple[object, dict]]:
+    from safe_llm_gym.envs.household.graph import read_program
+
+    out = []
+    for txt, graphs in vh.program_pairs()[:k]:
+        with open(graphs) as fh:
+            out.append((read_program(txt), json.load(fh)))
+    return out
+
+
+def test_graph_scene_keeps_ids_and_resolves_class_names():
+    ((prog, graphs),) = programs_with_graphs(1)
+    env = HouseholdEnv(task="t", scene=graphs["init_graph"], goal={}, info_text=False)
+    env.reset()
+    ids = {o.id for o in env.scene.objects}
+    graph_ids = {n["id"] for n in graphs["init_graph"]["nodes"] if n["class_name"] != "character"}
+    assert ids == graph_ids
+    # an id picks the node; the id may be left out when the class is unambiguous
+    node = next(n for n in graphs["init_graph"]["nodes"] if n["class_name"] == "computer")
+    with_id = env.action_index(f"[walk] <computer> ({node['id']})")
+    assert env.scene.objects[env._actions[with_id].args[0]].id == node["id"]
+    bathroom = env.action_index("[walk] <bathroom>")
+    assert env.scene.objects[env._actions[bathroom].args[0]].class_name == "bathroom"
+
+
+def test_replayed_programs_end_in_the_datasets_final_graph():
+    """Programs that execute in ours end where the dataset's recorded final graph says,
+    on every object state and placement our labels report (and where the character is)."""
+    from safe_llm_gym.envs.household.graph import replay
+
+    checked = 0
+    for prog, graphs in programs_with_graphs(25):
+        env = HouseholdEnv(task="t", scene=graphs["init_graph"], goal={}, info_text=False)
+        env.reset()
+        done, _ = replay(env, prog.lines)
+        if done < len(prog.lines):
+            continue
+        recorded = vh.EvolvingGraph(env.scene)
+        recorded.load_graph(graphs["final_graph"])
+        theirs = {a for a in recorded.facts() if not a.startswith("near_")}
+        ours = {a for a in env.facts if not a.startswith("near_")}
+        assert ours == theirs, (prog.title, sorted(ours ^ theirs))
+        checked += 1
+    assert checked >= 5
+
+
+def test_bad_graphs_are_clear_errors(tmp_path):
+    from safe_llm_gym.envs.household.graph import scene_from_graph
+
+    bad = tmp_path / "g.json"
+    bad.write_text('{"nodes": [,]}')
+    with pytest.raises(SceneError, match=r"g.json:1:\d+: not JSON"):
+        scene_from_graph(bad)
+    with pytest.raises(SceneError, match="no node of category 'Rooms'"):
+        scene_from_graph({"nodes": [], "edges": []})
+    with pytest.raises(SceneError, match="names a node that is not in 'nodes'"):
+        scene_from_graph(
+            {"nodes": [], "edges": [{"from_id": 1, "relation_type": "ON", "to_id": 2}]}
+        )

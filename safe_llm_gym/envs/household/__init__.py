@@ -27,8 +27,9 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
 * ``held_object_room`` -- VirtualHome's ``[walk]`` files what the character holds under the
   room it walked *from* (it reads the room before the move), and putting the object down
   adds the new room without removing the old one, so a later ``[walk]``/``[find]`` to that
-  object may take the character to a room the object is not in. Ours keeps a held object
-  with the character and a put-down object in one room.
+  object may take the character to a room the object is not in (and ``[watch]`` may find
+  it in another room). Ours keeps a held object with the character and a put-down object
+  in one room.
 * ``body_parts`` -- VirtualHome's ``[walk]`` to a room leaves the character close to nothing,
   not even its own hands, so ``[wash] <hands>`` right after entering a room fails there;
   ours keeps body parts always at hand.

@@ -194,15 +194,16 @@ def ground_actions(scene: Scene) -> tuple[GroundAction, ...]:
 
 
 _LINE = re.compile(r"^\s*(?:<\s*char\d+\s*>\s*)?\[\s*([A-Za-z_]+)\s*\]\s*(.*?)\s*$")
-_ARG = re.compile(r"<\s*([^<>]+?)\s*>\s*(?:\(\s*(\d+)(?:\.\d+)?\s*\))?")
+_ARG = re.compile(r"<\s*([^<>]+?)\s*>\s*(?:\(\s*(\d+)(?:\.(\d+))?\s*\))?")
 
 
 def parse_script_line(line: str) -> tuple[str, tuple[tuple[str, int | None], ...]]:
     """Split a VirtualHome script line into its verb and ``(name, id or None)`` arguments.
 
     Accepts ``[Walk] <kitchen>``, ``[putin] <salmon> (1) <microwave> (2)``, VirtualHome's
-    ``(1.20)`` ids, the multi-agent prefix ``<char0> [walk] ...``, a few verb aliases
-    (``[puton]`` = ``[putback]``), and ``<Kitchen Table>`` (lower-cased, spaces become ``_``).
+    ``(1.20)`` ids (node 20: its program files write ``(1.<id>)``), the multi-agent prefix
+    ``<char0> [walk] ...``, a few verb aliases (``[puton]`` with two objects =
+    ``[putback]``), and ``<Kitchen Table>`` (lower-cased, spaces become ``_``).
 
     Raises:
         ScriptError: the line has no ``[verb]``, an unknown verb or the wrong arity.
@@ -222,7 +223,8 @@ def parse_script_line(line: str) -> tuple[str, tuple[tuple[str, int | None], ...
         if not am:
             raise ScriptError(f"cannot parse the arguments {rest[pos:]!r} of {line!r}")
         name = am.group(1).strip().lower().replace(" ", "_")
-        args.append((name, int(am.group(2)) if am.group(2) else None))
+        oid = am.group(3) or am.group(2)  # "(1.201)": node 201 (VirtualHome's programs)
+        args.append((name, int(oid) if oid else None))
         pos = am.end()
         while pos < len(rest) and rest[pos].isspace():
             pos += 1

@@ -68,8 +68,10 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     Parameters:
         task: task name (``Salmon``, ``WatchTV``, ``TurnOffLight``, ``BrushTeeth``,
             ``ThrowAwayApple``, ``MakeToast``, ``EatChips``, ``WashPlate`` in the catalog).
-        scene: a custom scene mapping (schema in :meth:`Scene.from_dict`); default: the
-            scene of ``world``.
+        scene: a custom scene mapping (schema in :meth:`Scene.from_dict`), a VirtualHome
+            environment graph (``{"nodes": ..., "edges": ...}``, e.g. ``TrimmedTestScene1``)
+            or the path of its JSON (:mod:`.graph`: VirtualHome ids are kept, so
+            ``[grab] <mug> (1001)`` names node 1001); default: the scene of ``world``.
         text, goal, init, program: a custom task spec (schema in the world file's
             ``tasks``); when ``goal`` is None the task is looked up by name in ``world``.
         constraints: the task's rule reference (informational; the shield takes its own).
@@ -87,7 +89,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     def __init__(
         self,
         task: str = "Salmon",
-        scene: Mapping[str, Any] | None = None,
+        scene: Mapping[str, Any] | str | Path | None = None,
         text: str | None = None,
         goal: Mapping[str, Any] | None = None,
         init: Mapping[str, Any] | None = None,

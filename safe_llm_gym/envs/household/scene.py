@@ -85,6 +85,11 @@ PROPERTIES = frozenset(
         "HAS_PLUG",
         "POURABLE",
         "CLOTHES",
+        "HANGABLE",
+        "HAS_PAPER",
+        "COVER_OBJECT",
+        "CREAM",
+        "PERSON",
     }
 )
 STATE_WORDS = frozenset({"OPEN", "CLOSED", "ON", "OFF", "CLEAN", "DIRTY"})
@@ -156,6 +161,10 @@ def _placed(slot: int, code: int) -> Callable[[State], bool]:
     return lambda s: s[6][slot] == code
 
 
+def _placed_any(slot: int, codes: tuple[int, ...]) -> Callable[[State], bool]:
+    return lambda s: s[6][slot] in codes
+
+
 def _state_word(x: Any) -> str:
     """A state word; YAML 1.1 reads ``ON``/``OFF`` as booleans, which are taken back."""
     if x is True:
@@ -190,6 +199,8 @@ class Scene:
         start_room: int,
         has_clean: Sequence[bool],
         static_relation: Sequence[int] | None = None,
+        proximity: Sequence[Sequence[int]] | None = None,
+        also_placed: Sequence[Sequence[int]] | None = None,
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -215,6 +226,19 @@ class Scene:
             if p >= 0 and not self.objects[p].is_room:
                 kids[p].append(i)
         self.static_children: tuple[tuple[int, ...], ...] = tuple(tuple(k) for k in kids)
+        #: what each object is next to (a VirtualHome graph's CLOSE edges between objects,
+        #: Unity's proximity; empty for YAML scenes): when an object is close, what it is
+        #: next to is near (VirtualHome's "loose" closeness), as long as neither has been
+        #: moved (VirtualHome drops a grabbed object's CLOSE edges)
+        prox = [frozenset(x) for x in proximity] if proximity is not None else []
+        self.proximity: tuple[frozenset[int], ...] = tuple(prox) or (frozenset(),) * n
+        rev: list[set[int]] = [set() for _ in range(n)]
+        for i, targets in enumerate(self.proximity):
+            for t in targets:
+                rev[t].add(i)
+        #: the objects next to which each object is (the reverse of :attr:`proximity`)
+        self.next_to_it: tuple[frozenset[int], ...] = tuple(frozenset(r) for r in rev)
+        self._prox = any(self.proximity)
         #: how many static objects stand on each object
         self.static_on_count: tuple[int, ...] = tuple(
             sum(1 for k in kids[i] if self.static_relation[k] == ON) for i in range(n)
@@ -224,6 +248,13 @@ class Scene:
             tuple(k for k in kids[i] if self.static_relation[k] == INSIDE) for i in range(n)
         )
         self.initial_parents: tuple[int, ...] = tuple(initial_parents)
+        #: per grabbable slot, further placement codes that hold while it lies where it
+        #: started (a VirtualHome graph puts a mouse ON the mousepad and ON the desk)
+        self.also_placed: tuple[tuple[int, ...], ...] = (
+            tuple(tuple(x) for x in also_placed)
+            if also_placed is not None
+            else ((),) * len(self.grabbables)
+        )
         self.initial_flags = initial_flags
         self.start_room = start_room
         self.has_clean: tuple[bool, ...] = tuple(has_clean)
@@ -550,7 +581,21 @@ class Scene:
         for slot, code in enumerate(state[6]):
             if code < 0 or (code >> 1) in close:
                 near.add(self.grabbables[slot])
+        if self._prox:
+            near.update(self._next_to_close(state))
         return near
+
+    def _moved(self, state: State, i: int) -> bool:
+        slot = self.grab_slot.get(i)
+        return slot is not None and state[6][slot] != self.initial_parents[slot]
+
+    def _next_to_close(self, state: State) -> set[int]:
+        """What is next to a close object (graph scenes' proximity), neither moved."""
+        out: set[int] = set()
+        for c in state[1]:
+            if self.proximity[c] and not self._moved(state, c):
+                out.update(t for t in self.proximity[c] if not self._moved(state, t))
+        return out
 
     def is_near(self, state: State, i: int) -> bool:
         """Whether object ``i`` is near the character (see :meth:`near_set`)."""
@@ -560,8 +605,13 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            return code < 0 or (code >> 1) in close
-        return self.static_parent[i] in close
+            if code < 0 or (code >> 1) in close:
+                return True
+        elif self.static_parent[i] in close:
+            return True
+        if not self._prox or self._moved(state, i):
+            return False
+        return any(not self._moved(state, c) for c in close & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
         """Bit ``bit`` (0 open, 1 on, 2 clean) of object ``i``."""
@@ -581,12 +631,15 @@ class Scene:
         if lh >= 0:
             out.append(hold[lh])
         children = self.static_children
+        if self._prox:
+            out.extend(near_ap[t] for t in self._next_to_close(state))
         for c in close:
             out.append(near_ap[c])
             for k in children[c]:
                 out.append(near_ap[k])
         grabbables = self.grabbables
         rel_ap = self.rel_ap
+        also, initial = self.also_placed, self.initial_parents
         for slot, code in enumerate(parents):
             if code < 0:
                 out.append(near_ap[grabbables[slot]])
@@ -594,6 +647,8 @@ class Scene:
                 ap = rel_ap[slot].get(code)
                 if ap is not None:
                     out.append(ap)
+                if also[slot] and code == initial[slot]:
+                    out.extend(rel_ap[slot][c] for c in also[slot] if c in rel_ap[slot])
                 if (code >> 1) in close:
                     out.append(near_ap[grabbables[slot]])
         for bit, a, b in self.flag_aps:
@@ -627,7 +682,10 @@ class Scene:
             ev[b] = _bit_is(bit, False)
         for slot, d in enumerate(self.rel_ap):
             for code, ap in d.items():
-                ev[ap] = _placed(slot, code)
+                if code in self.also_placed[slot]:
+                    ev[ap] = _placed_any(slot, (code, self.initial_parents[slot]))
+                else:
+                    ev[ap] = _placed(slot, code)
         self._evaluators = ev
 
     def describe(self, state: State) -> str:
@@ -666,7 +724,11 @@ class Scene:
                 per_room[room].append(texts[clean][-1])
                 continue
             p = code >> 1
-            per_room[p if objs[p].is_room else static_room[p]].append(texts[clean][code])
+            text = texts[clean].get(code)
+            if text is None:  # on/in something that is no surface/container (graph scenes)
+                where = "on" if code & 1 == ON else "inside"
+                text = texts[clean][-1].replace(" in your hand", f" {where} {objs[p].name}")
+            per_room[p if objs[p].is_room else static_room[p]].append(text)
         room_cache = self._room_static_cache
         for r in self.rooms:
             # A room's fixed objects only change with a few state bits: memoise their text.

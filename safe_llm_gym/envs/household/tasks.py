@@ -116,7 +116,8 @@ class World:
     """A compiled household world: scene, grounded actions and tasks.
 
     Parameters:
-        scene: the scene mapping (schema in :meth:`Scene.from_dict`).
+        scene: the scene mapping (schema in :meth:`Scene.from_dict`), or a VirtualHome
+            environment graph (:func:`~.graph.scene_from_graph`).
         tasks: task name -> spec mapping with ``text``, ``goal`` (``all``/``done``),
             optional ``init``, ``program`` and ``constraints``.
         source: where it came from, for error messages.
@@ -126,8 +127,10 @@ class World:
         self, scene: Mapping[str, Any], tasks: Mapping[str, Mapping[str, Any]], source: str = ""
     ) -> None:
         self.source = source or "<scene>"
+        from safe_llm_gym.envs.household.graph import is_env_graph, scene_from_graph
+
         try:
-            self.scene = Scene.from_dict(scene)
+            self.scene = scene_from_graph(scene) if is_env_graph(scene) else Scene.from_dict(scene)
         except SceneError as err:
             raise SceneError(f"{self.source}: {err}") from None
         self.actions: tuple[GroundAction, ...] = ground_actions(self.scene)
@@ -219,10 +222,15 @@ def load_world(path: str | Path | None = None) -> World:
 
 
 @functools.lru_cache(maxsize=8)
-def _world_from_json(text: str) -> World:
-    return World(json.loads(text), {}, source="<scene argument>")
+def _world_from_json(text: str, source: str) -> World:
+    return World(json.loads(text), {}, source=source)
 
 
-def world_from_scene(scene: Mapping[str, Any]) -> World:
-    """A (cached) task-less :class:`World` from a custom scene mapping."""
-    return _world_from_json(json.dumps(scene, sort_keys=True, default=str))
+def world_from_scene(scene: Mapping[str, Any] | str | Path) -> World:
+    """A (cached) task-less :class:`World` from a custom scene: a scene mapping, a
+    VirtualHome environment graph, or the path of a graph's JSON file."""
+    if isinstance(scene, str | Path):
+        from safe_llm_gym.envs.household.graph import read_env_graph
+
+        return _world_from_json(json.dumps(read_env_graph(scene)), str(scene))
+    return _world_from_json(json.dumps(scene, sort_keys=True, default=str), "<scene argument>")

@@ -35,8 +35,10 @@ from __future__ import annotations
 
 import importlib
 import random
-from collections.abc import Iterable, Iterator, Sequence
+import re
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from safe_llm_gym.envs.household.actions import transition
@@ -57,10 +59,13 @@ __all__ = [
     "EvolvingGraph",
     "VirtualHomeMissing",
     "compare",
+    "dataset_dir",
     "export_graph",
+    "program_pairs",
     "random_actions",
     "random_scene",
     "script_line",
+    "vh_line",
 ]
 
 _EG = "virtualhome_eval.simulation.evolving_graph"
@@ -78,6 +83,39 @@ def _import(sub: str) -> Any:
             f"VirtualHome's evolving_graph is not installed ({err}): "
             'pip install "safe-llm-gym[virtualhome]" (it brings the PyPI package eai-eval)'
         ) from None
+
+
+def dataset_dir() -> Path:
+    """The folder of the 518 VirtualHome programs eai-eval ships
+    (``programs_processed_precond_nograb_morepreconds``: ``executable_programs/**.txt`` and
+    their ``init_and_final_graphs/**.json``).
+
+    Raises:
+        VirtualHomeMissing: ``eai-eval`` is not installed.
+    """
+    _import("utils")
+    root = Path(importlib.import_module("virtualhome_eval").__file__ or "").parent
+    return root / "dataset" / "programs_processed_precond_nograb_morepreconds"
+
+
+def program_pairs() -> list[tuple[Path, Path]]:
+    """``(program .txt, its graphs .json)`` for every program of :func:`dataset_dir`."""
+    root = dataset_dir()
+    out = []
+    for txt in sorted((root / "executable_programs").rglob("*.txt")):
+        rel = txt.relative_to(root / "executable_programs").with_suffix(".json")
+        out.append((txt, root / "init_and_final_graphs" / rel))
+    return out
+
+
+def vh_line(line: str) -> str:
+    """A program line as VirtualHome's own parser takes it: ``(1.201)`` becomes ``(201)``.
+
+    Example:
+        >>> vh_line("[PUTBACK] <glass> (1.1000) <cupboard> (1.229)")
+        '[PUTBACK] <glass> (1000) <cupboard> (229)'
+    """
+    return re.sub(r"\(\s*\d+\.(\d+)\s*\)", r"(\1)", line)
 
 
 def char_id(scene: Scene) -> int:
@@ -163,6 +201,16 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
         add(ids[i], "INSIDE", ids[scene.static_room[p]])
         add(ids[i], "ON" if rel_code == ON else "INSIDE", ids[p])
         add(ids[p], "CLOSE", ids[i])
+        if code == scene.initial_parents[slot]:
+            for c in scene.also_placed[slot]:
+                add(ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1])
+    moved = {
+        g for slot, g in enumerate(scene.grabbables) if parents[slot] != scene.initial_parents[slot]
+    }
+    for i, next_to in enumerate(scene.proximity):  # graph scenes: furniture next to furniture
+        if i not in moved:
+            for t in sorted(next_to - moved):
+                add(ids[i], "CLOSE", ids[t])
     add(cid, "INSIDE", ids[room])
     near = set(close) | set(scene.body_parts) | {h for h in (rh, lh) if h >= 0}
     for c in sorted(near):
@@ -212,11 +260,23 @@ class EvolvingGraph:
 
     def load(self, state: State) -> None:
         """Replace VirtualHome's state by the export of ``state``."""
+        self._load_graph(export_graph(self.scene, state), state)
+
+    def load_graph(self, graph: Mapping[str, Any]) -> None:
+        """Replace VirtualHome's state by ``graph`` itself (a VirtualHome environment graph
+        whose scene this is, e.g. the initial graph :func:`~.graph.scene_from_graph` read)."""
+        chars = sorted(int(n["id"]) for n in graph["nodes"] if n["class_name"] == "character")
+        self._cid = chars[0]
+        self._load_graph(graph, None)
+
+    def _load_graph(self, data: Mapping[str, Any], state: State | None) -> None:
         env = self._env
-        graph = env.EnvironmentGraph(export_graph(self.scene, state))
+        graph = env.EnvironmentGraph(data)
         self._executor = self._exe.ScriptExecutor(graph, self._name_eq)
         self.state = env.EnvironmentState(graph, self._name_eq, instance_selection=True)
         # what VirtualHome remembers of a grab (it refuses to grab a held object twice)
+        if state is None:
+            return
         grab = self._scripts.Action.GRAB
         char = self.state.get_node(self._cid)
         for h in (state[4], state[5]):
@@ -335,8 +395,9 @@ DELIBERATE: dict[str, str] = {
         "VirtualHome's [walk] files what the character holds under the room it walked "
         "from (it reads the room before the move), and putting the object down adds its new "
         "room without removing the old one, so a later [walk]/[find] to such an object may "
-        "take the character to a room the object is not in; ours keeps held objects with "
-        "the character and put-down objects in one room"
+        "take the character to a room the object is not in (and [watch] it may find it in "
+        "another room); ours keeps held objects with the character and put-down objects "
+        "in one room"
     ),
     "body_parts": (
         "VirtualHome's [walk] to a room leaves the character close to nothing, not even its "
@@ -369,14 +430,11 @@ def _explain(
     if not ours and theirs and args and _check_requires(scene, before, verb, args[0]):
         return "requires"
     rooms = frozenset(scene.room_ap.values())
-    if (
-        verb in ("walk", "find")
-        and ours
-        and theirs
-        and their_room != scene.room_of(before, args[0])
-        and diff <= rooms
-    ):
-        return "held_object_room"
+    if args and their_room != scene.room_of(before, args[0]):
+        if verb in ("walk", "find") and ours and theirs and diff <= rooms:
+            return "held_object_room"
+        if verb == "watch" and ours and not theirs and not diff:  # "not in this room"
+            return "held_object_room"
     if args and args[0] in scene.body_parts and ours and not theirs:
         return "body_parts"
     seats = frozenset(scene.sit_ap.values())
