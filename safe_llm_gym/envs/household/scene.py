@@ -605,13 +605,14 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            if code < 0 or (code >> 1) in close:
-                return True
-        elif self.static_parent[i] in close:
-            return True
-        if not self._prox or self._moved(state, i):
+            return code < 0 or (code >> 1) in close or (self._prox and self._near_by(state, i))
+        return self.static_parent[i] in close or (self._prox and self._near_by(state, i))
+
+    def _near_by(self, state: State, i: int) -> bool:
+        """Whether ``i`` is next to a close object (graph scenes' proximity), neither moved."""
+        if self._moved(state, i):
             return False
-        return any(not self._moved(state, c) for c in close & self.next_to_it[i])
+        return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
         """Bit ``bit`` (0 open, 1 on, 2 clean) of object ``i``."""
