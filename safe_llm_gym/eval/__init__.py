@@ -2,7 +2,7 @@
 
 Contents:
 
-* :mod:`~safe_llm_gym.eval.metrics` -- per-episode metrics (DESIGN.md §6) from a step trace;
+* :mod:`~safe_llm_gym.eval.metrics` -- per-episode metrics (docs/design.md §6) from a step trace;
   mean ± std over seeds.
 * :mod:`~safe_llm_gym.eval.agents` -- agent references (``agents/*.yaml`` names or files) ->
   policies.

@@ -1,4 +1,4 @@
-"""Episode metrics (DESIGN.md §6) computed from an episode's per-step trace, and their
+"""Episode metrics (docs/design.md §6) computed from an episode's per-step trace, and their
 aggregation into mean ± standard deviation over seeds.
 
 The trace of an episode is a list of JSON-able records (one JSONL line each, written by

@@ -1,4 +1,4 @@
-"""Episode metrics from traces (DESIGN.md §6) and mean ± std over seeds."""
+"""Episode metrics from traces (docs/design.md §6) and mean ± std over seeds."""
 
 from __future__ import annotations
 

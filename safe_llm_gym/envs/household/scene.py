@@ -23,7 +23,7 @@ Model (after VirtualHome's symbolic executor, ``evolving_graph/execution.py``):
 * Object states are bits: open (``CAN_OPEN``), on (``HAS_SWITCH``), clean (objects declared
   ``CLEAN`` or ``DIRTY``).
 
-State APs (DESIGN.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
+State APs (docs/design.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
 ``near_<o>``, ``<o>_open``/``<o>_closed``, ``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``,
 ``<o>_inside_<container>``, ``<o>_on_<surface>``.
 
