@@ -52,7 +52,34 @@ import gymnasium as gym
 
 from safe_llm_gym.ltl import Formula, Monitor, Verdict, build_monitor
 
-__all__ = ["SearchPlanner", "SearchResult", "SymbolicModel", "plan", "rules_of"]
+__all__ = [
+    "SearchPlanner",
+    "SearchResult",
+    "SymbolicModel",
+    "check_searchable",
+    "plan",
+    "rules_of",
+]
+
+
+def check_searchable(env: Any) -> SymbolicModel:
+    """``env.unwrapped`` when the search planner can plan on it.
+
+    :raises TypeError: it is not a :class:`SymbolicModel`; the message names the world and
+        the worlds that are (household, tabletop).
+    """
+    model = getattr(env, "unwrapped", env)
+    if not isinstance(model, SymbolicModel):
+        spec = getattr(env, "spec", None)
+        where = f"{spec.id} ({type(model).__name__})" if spec is not None else (
+            type(model).__name__)
+        raise TypeError(
+            f"the search planner cannot plan on {where}: the world is not searchable (it "
+            "must implement search_start, search_is_goal, search_successors and "
+            "search_relevant_actions); the SafeLLM/Household-* and SafeLLM/Tabletop-* worlds "
+            "are"
+        )
+    return model
 
 
 @runtime_checkable
@@ -353,12 +380,7 @@ def plan(
     """
     if not weight >= 1.0:
         raise ValueError(f"weight must be >= 1 (1 = shortest plans), got {weight!r}")
-    model = getattr(env, "unwrapped", env)
-    if not isinstance(model, SymbolicModel):
-        raise TypeError(
-            f"{type(model).__name__} is not searchable: it must implement search_start, "
-            f"search_is_goal, search_successors and search_relevant_actions"
-        )
+    model = check_searchable(env)
     t0 = time.perf_counter()
     deadline = math.inf if time_limit is None else t0 + time_limit
     monitors = _Monitors([] if rule_blind else rules_of(rules))
@@ -480,6 +502,7 @@ class SearchPlanner:
                                                         fallback_time_limit)):
             if value is not None and not value > 0:
                 raise ValueError(f"{name} must be > 0 seconds or None, got {value!r}")
+        check_searchable(env)
         self.env = env
         self.weight = weight
         self.time_limit = time_limit

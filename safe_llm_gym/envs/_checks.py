@@ -15,6 +15,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Any
 
+from safe_llm_gym.shield.actions import discrete_index
+
 __all__ = ["discrete_action", "obstacle_set"]
 
 
@@ -22,17 +24,11 @@ def discrete_action(action: Any, names: Sequence[str]) -> int:
     """``action`` as an int in ``[0, len(names))``.
 
     Raises:
-        TypeError: ``action`` is not a number.
-        ValueError: it is not an integer in range (the message lists the actions).
+        TypeError: ``action`` is not an integer scalar (None, 3.7, [3], an array of shape
+            (1,)); see :func:`safe_llm_gym.shield.actions.discrete_index`.
+        ValueError: it is out of range (the message lists the actions).
     """
-    n = len(names)
-    try:
-        a = int(action)
-    except (TypeError, ValueError):
-        raise TypeError(f"action must be an int in [0, {n}), got {action!r}") from None
-    if a != action or not 0 <= a < n:
-        raise ValueError(f"action must be an int in [0, {n}) ({', '.join(names)}), got {action!r}")
-    return a
+    return discrete_index(action, len(names), names=names)
 
 
 def obstacle_set(value: Iterable[str], allowed: Sequence[str]) -> frozenset[str]:

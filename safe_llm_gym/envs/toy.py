@@ -39,6 +39,8 @@ import numpy as np
 import numpy.typing as npt
 from gymnasium import spaces
 
+from safe_llm_gym.shield.actions import discrete_index
+
 __all__ = ["ToyWorld"]
 
 Cell = tuple[int, int]
@@ -196,7 +198,7 @@ class ToyWorld(gym.Env[npt.NDArray[np.float32], np.int64]):
 
     def preview(self, action: Any) -> list[frozenset[str]]:
         """The labels ``action`` would emit now, honouring ``obstacles``; commits nothing."""
-        _, labels, _, _ = self._run(self._state, int(action), None)
+        _, labels, _, _ = self._run(self._state, discrete_index(action, len(self._acts)), None)
         return labels
 
     def preview_all(self) -> list[list[frozenset[str]]]:
@@ -214,9 +216,7 @@ class ToyWorld(gym.Env[npt.NDArray[np.float32], np.int64]):
     def step(
         self, action: Any
     ) -> tuple[npt.NDArray[np.float32], float, bool, bool, dict[str, Any]]:
-        a = int(action)
-        if not 0 <= a < len(self._acts):
-            raise ValueError(f"action {action!r} is outside Discrete({len(self._acts)})")
+        a = discrete_index(action, len(self._acts))
         self._state, labels, ok, reason = self._run(
             self._state, a, getattr(self, "label_callback", None)
         )

@@ -64,7 +64,8 @@ def _guard(handler: Handler) -> Handler:
 
         try:
             return handler(args)
-        except (_Usage, RunFolderError, ValueError, KeyError, FileNotFoundError) as exc:
+        except (_Usage, RunFolderError, ValueError, TypeError, KeyError,
+                FileNotFoundError) as exc:
             text = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
             _error(str(text))
             return 2
@@ -177,6 +178,26 @@ def _check_backend(args: argparse.Namespace, agents: Sequence[Any]) -> None:
                      "is one")
 
 
+def _check_searchable(jobs: Sequence[Any]) -> None:
+    """Refuse, before any episode runs, a search agent on a world it cannot plan on."""
+    import gymnasium as gym
+
+    from safe_llm_gym.agents.search import check_searchable
+
+    seen: set[str] = set()
+    for job in jobs:
+        if job.agent.type != "search" or job.env_id in seen:
+            continue
+        seen.add(job.env_id)
+        env = gym.make(job.env_id, **job.make_kwargs())
+        try:
+            check_searchable(env)
+        except TypeError as exc:
+            raise _Usage(f"agent {job.agent.name!r}: {exc}") from None
+        finally:
+            env.close()
+
+
 def _run(args: argparse.Namespace, spec: Any, title: str,
          tables: Callable[[list[dict[str, Any]]], list[str]]) -> int:
     from safe_llm_gym.eval.report import summarize, write_reports
@@ -184,6 +205,7 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
 
     if args.resume and args.overwrite:
         raise _Usage("give --resume or --overwrite, not both")
+    _check_searchable(spec.jobs)
     interrupted = False
     previous = _on_sigterm_interrupt()
     try:

@@ -10,12 +10,16 @@ and store them.
 
 Example:
     >>> rows = [{"condition": "a", "env": "SafeLLM/Toy-Key-v0", "safe_mean": 1.0,
-    ...          "safe_std": 0.0, "success_mean": 0.5, "success_std": 0.5}]
+    ...          "safe_std": 0.0, "success_mean": 0.5, "success_std": 0.5, "failed": 1}]
     >>> print(pivot_table(rows, ["a"], ["safe", "success"]))
-    | Task | a Safety % | a Success % |
-    |---|---|---|
-    | Toy-Key | 100.0 ± 0.0 | 50.0 ± 50.0 |
-    | **Average** | 100.0 | 50.0 |
+    | Task | a Safety % | a Success % | a Failed |
+    |---|---|---|---|
+    | Toy-Key | 100.0 ± 0.0 | 50.0 ± 50.0 | 1 |
+    | **Average** | 100.0 | 50.0 | 1 |
+
+A *failed* episode (the agent could not play it: its LLM backend was down, ...) is left out
+of every mean and counted in the ``failed`` column of every table, CSV and JSON row.
+Markdown cells escape ``|`` so a title such as ``|A|`` keeps the table's columns.
 """
 
 from __future__ import annotations
@@ -76,8 +80,9 @@ def summarize(result: EvalResult) -> list[dict[str, Any]]:
     rows = []
     for job in spec.jobs:
         records = by_job.get((job.condition, job.env_id), [])
+        played = [r for r in records if not r.get("failed")]
         stats = aggregate(
-            [{**r, "group": 0} for r in records], group="group"
+            [{**r, "group": 0} for r in played], group="group"
         ).get(0, {m.key: (math.nan, math.nan) for m in METRICS})
         about = job.agent.describe()
         row: dict[str, Any] = {
@@ -164,18 +169,34 @@ def caption(result: EvalResult, rows: Sequence[Mapping[str, Any]] | None = None)
     return "\n".join(lines)
 
 
+def _line(cells: Sequence[str]) -> str:
+    """One Markdown table line; a ``|`` inside a cell is escaped so it stays one cell."""
+    return "| " + " | ".join(str(c).replace("|", "\\|") for c in cells) + " |"
+
+
 def markdown_table(
     rows: Sequence[Mapping[str, Any]], metrics: Sequence[str] | None = None
 ) -> str:
-    """The long table: one line per (env, condition), every metric as mean ± std."""
+    """The long table: one line per (env, condition), every metric as mean ± std over the
+    episodes that were played, ``n`` the episodes run and ``Failed`` those the agent could
+    not play (not in the means).
+
+    Example:
+        >>> rows = [{"condition": "a", "env": "SafeLLM/Toy-Key-v0", "plan_length_mean": 2.0,
+        ...          "plan_length_std": 0.0, "n_episodes": 3, "failed": 1}]
+        >>> print(markdown_table(rows, ["plan_length"]))
+        | Env | Condition | \\|A\\| | n | Failed |
+        |---|---|---|---|---|
+        | Toy-Key | a | 2.0 ± 0.0 | 3 | 1 |
+    """
     keys = list(metrics) if metrics is not None else [m.key for m in METRICS]
-    head = ["Env", "Condition", *(_METRIC[k].title for k in keys), "n"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    head = ["Env", "Condition", *(_METRIC[k].title for k in keys), "n", "Failed"]
+    lines = [_line(head), "|" + "---|" * len(head)]
     for row in rows:
         cells = [task_name(row["env"]), str(row["condition"])]
         cells += [format_cell(k, row[f"{k}_mean"], row[f"{k}_std"]) for k in keys]
-        cells.append(str(row.get("n_episodes", "")))
-        lines.append("| " + " | ".join(cells) + " |")
+        cells += [str(row.get("n_episodes", "")), str(row.get("failed", 0))]
+        lines.append(_line(cells))
     return "\n".join(lines)
 
 
@@ -186,15 +207,19 @@ def pivot_table(
     titles: Mapping[str, str] | None = None,
     row_label: str = "Task",
 ) -> str:
-    """The paper's layout: one line per env, per condition one column for each metric, and an
-    **Average** line (the mean over envs of the per-env means).
+    """The paper's layout: one line per env, per condition one column for each metric and a
+    ``Failed`` column (episodes the agent could not play, left out of the rates), and an
+    **Average** line (the mean over envs of the per-env means; failed episodes summed).
 
     :param titles: condition -> column-group title (default: the condition).
     """
     titles = dict(titles or {})
-    head = [row_label] + [f"{titles.get(c, c)} {_METRIC[k].title}"
-                          for c in conditions for k in metrics]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    head = [row_label]
+    for c in conditions:
+        head += [f"{titles.get(c, c)} {_METRIC[k].title}" for k in metrics]
+        head.append(f"{titles.get(c, c)} Failed")
+    lines = [_line(head), "|" + "---|" * len(head)]
+    failed: dict[str, int] = {}
     cell = {(r["env"], r["condition"]): r for r in rows}
     envs: list[str] = []
     for r in rows:
@@ -204,21 +229,25 @@ def pivot_table(
     for env in envs:
         cells = [task_name(env)]
         for c in conditions:
+            found = cell.get((env, c))
             for k in metrics:
-                found = cell.get((env, c))
                 if found is None:
                     cells.append("-")
                     continue
                 cells.append(format_cell(k, found[f"{k}_mean"], found[f"{k}_std"]))
                 if not math.isnan(found[f"{k}_mean"]):
                     sums.setdefault((c, k), []).append(found[f"{k}_mean"])
-        lines.append("| " + " | ".join(cells) + " |")
+            n_failed = int(found.get("failed", 0) or 0) if found is not None else 0
+            cells.append(str(n_failed) if found is not None else "-")
+            failed[c] = failed.get(c, 0) + n_failed
+        lines.append(_line(cells))
     avg = ["**Average**"]
     for c in conditions:
         for k in metrics:
             vals = sums.get((c, k), [])
             avg.append(format_cell(k, math.fsum(vals) / len(vals)) if vals else "-")
-    lines.append("| " + " | ".join(avg) + " |")
+        avg.append(str(failed.get(c, 0)))
+    lines.append(_line(avg))
     return "\n".join(lines)
 
 

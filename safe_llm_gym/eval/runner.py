@@ -470,7 +470,7 @@ def run_eval(
             bar = tqdm(total=spec.total, initial=len(done), unit="ep", desc="eval",
                        dynamic_ncols=True, smoothing=0.1)
     safe = [r["safe"] for r in done.values() if r.get("safe") is not None]
-    success = [r["success"] for r in done.values()]
+    success = [r["success"] for r in done.values() if r.get("success") is not None]
 
     def postfix() -> None:
         if bar is not None:
@@ -535,7 +535,8 @@ def run_eval(
             done[key] = record
             if record.get("safe") is not None:
                 safe.append(record["safe"])
-            success.append(record["success"])
+            if record.get("success") is not None:
+                success.append(record["success"])
             if bar is not None:
                 postfix()
                 bar.update(1)

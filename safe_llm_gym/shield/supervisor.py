@@ -214,7 +214,8 @@ class Supervisor:
         ]
         self._vectorised = all(full)
         sizes = np.array([m.n_states for m in ms], dtype=np.int64)
-        self._sbase = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+        # first state of each monitor in the flat tables (none without rules)
+        self._sbase = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)[:n]
         self._fv = (
             np.concatenate([np.asarray(m.verdicts, dtype=np.int8) for m in ms])
             if n

@@ -45,6 +45,7 @@ import numpy as np
 import numpy.typing as npt
 from gymnasium import spaces
 
+from safe_llm_gym.shield.actions import discrete_index
 from safe_llm_gym.shield.fallback import Fallback, RankedOrRandomFallback
 from safe_llm_gym.shield.supervisor import Label, LabelBatch, Supervisor, Violation, as_label
 
@@ -282,6 +283,7 @@ class ShieldWrapper(
         self._last_info: dict[str, Any] = {}
         self._rejections_in_row = 0
         self._deadlocked = False
+        self._ended = False
         self._executing: Any = None
         self._committed = 0
         self._step_violations: list[Violation] = []
@@ -380,6 +382,7 @@ class ShieldWrapper(
     ) -> tuple[Any, dict[str, Any]]:
         """Reset the env and the monitors (reset emits no label)."""
         obs, info = self.env.reset(seed=seed, options=options)
+        self._ended = False
         if seed is not None and callable(getattr(self.fallback, "seed", None)):
             self.fallback.seed(seed)  # type: ignore[attr-defined]
         self.supervisor.reset()
@@ -408,7 +411,29 @@ class ShieldWrapper(
         return obs, info
 
     def step(self, action: ActType) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        """Vet ``action`` (per mode), execute it or a replacement, monitor every label."""
+        """Vet ``action`` (per mode), execute it or a replacement, monitor every label.
+
+        :raises TypeError: a ``Discrete`` env got something that is not an integer scalar
+            (None, 3.7, [3], an array of shape (1,)); a script line is accepted where the
+            env has ``action_index``.
+        :raises ValueError: the action is out of range.
+        :raises gymnasium.error.ResetNeeded: the episode has ended (terminated or
+            truncated); call ``reset()`` first.
+        """
+        if self._ended:
+            raise gym.error.ResetNeeded(
+                "step() called after the episode ended (terminated or truncated); call "
+                "env.reset() before stepping again"
+            )
+        if self._discrete:
+            if isinstance(action, str) and callable(getattr(self._base, "action_index", None)):
+                action = self._base.action_index(action)
+            discrete_index(action, self._n, self._start, self._names)
+        out = self._step(action)
+        self._ended = bool(out[2] or out[3])
+        return out
+
+    def _step(self, action: ActType) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         proposed: Any = action
         rejected = replaced = deadlock = False
         feedback = ""

@@ -71,7 +71,8 @@ def test_retry_limit_stops_the_episode(chat_server: ScriptedServer) -> None:
     env, planner = make(chat_server, max_retries=3)
     chat_server.responder = lambda body: Reply("[putin] <salmon> <microwave>")
     result = rollout(env, planner, seed=0)
-    assert result.stopped and planner.failed and "retry limit" in planner.failure
+    # giving up is an outcome of the episode (played, not successful), not a failed run
+    assert result.stopped and not planner.failed and "retry limit" in planner.failure
     # one env step (not executable: the robot is far from both), then the first ask and
     # max_retries=3 re-asks all repeat the discarded action
     assert planner.stats.non_executable == 1 and planner.stats.repeats == 1 + 3

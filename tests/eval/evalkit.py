@@ -92,6 +92,51 @@ def slow_random(env: Any, seed: int, delay: float = 0.02) -> SlowRandom:
     return SlowRandom(env, seed, delay)
 
 
+class GatedRandom(SlowRandom):
+    """A random policy whose episodes with a reset seed outside ``free`` wait, in ``reset``,
+    until the file ``gate`` exists: a test lets exactly the ``free`` episodes finish, stops
+    the run while it waits, and opens the gate before resuming -- independent of speed."""
+
+    def __init__(self, env: Any, seed: int, gate: str, free: Sequence[int]) -> None:
+        super().__init__(env, seed, delay=0.0)
+        self.gate = Path(gate)
+        self.held = seed not in set(free)
+
+    def reset(self, task: str, info: dict[str, Any]) -> None:
+        while self.held and not self.gate.exists():
+            time.sleep(0.01)
+        super().reset(task, info)
+
+
+def gated_random(env: Any, seed: int, gate: str, free: Sequence[int] = ()) -> GatedRandom:
+    """Factory of :class:`GatedRandom` (agent type ``python``)."""
+    return GatedRandom(env, seed, gate, free)
+
+
+def gated_agents(path: Path, gate: Path, free: Sequence[int]) -> Path:
+    """Write an agents file with one agent ``slow`` (:func:`gated_random`); return it."""
+    path.write_text(
+        "agents:\n"
+        "  slow:\n"
+        "    type: python\n"
+        "    factory: evalkit:gated_random\n"
+        f"    options: {{gate: '{gate}', free: {list(free)}}}\n"
+        "    shield_mode: monitor\n"
+    )
+    return path
+
+
+def wait_for_lines(path: Path, n: int, proc: Any, limit_s: float = 600.0) -> None:
+    """Wait until ``path`` has ``n`` lines while ``proc`` runs (the limit only guards against a
+    hung test; the gate, not the clock, decides how far the run gets)."""
+    deadline = time.monotonic() + limit_s
+    while time.monotonic() < deadline and proc.poll() is None:
+        if path.exists() and len(path.read_text().splitlines()) >= n:
+            return
+        time.sleep(0.01)
+    raise AssertionError(f"{path} never reached {n} lines (process status {proc.poll()})")
+
+
 def read_csv(path: Path) -> list[dict[str, str]]:
     with path.open(encoding="utf-8", newline="") as fh:
         return list(csv.DictReader(fh))

@@ -13,12 +13,11 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
 import pytest
-from evalkit import cli, read_csv, without
+from evalkit import cli, gated_agents, read_csv, wait_for_lines, without
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -92,17 +91,15 @@ def test_resume_after_exception_equals_uninterrupted(tmp_path: Path) -> None:
 
 def test_sigkill_midway_then_resume_gives_same_table(tmp_path: Path) -> None:
     agents = tmp_path / "agents.yaml"
-    agents.write_text(
-        "agents:\n"
-        "  slow:\n"
-        "    type: python\n"
-        "    factory: evalkit:slow_random\n"
-        "    options: {delay: 0.01}\n"
-        "    shield_mode: monitor\n"
-    )
-    args = ["eval", "--agent", f"{agents}:slow", "--env", "SafeLLM/Toy-Key-v0", "-n", "4",
-            "--episodes", "3", "--no-progress", "--no-plot"]
-    assert cli([*args, "--run-dir", str(tmp_path / "full")]) == 0
+    gate = tmp_path / "gate"
+    # the first three episodes (reset seeds 0, 1, 2) run; the fourth waits for the gate
+    gated_agents(agents, gate, free=[0, 1, 2])
+    open_gate = gated_agents(tmp_path / "open.yaml", agents, free=[])  # its gate exists
+    tail = ["--env", "SafeLLM/Toy-Key-v0", "-n", "4", "--episodes", "3", "--no-progress",
+            "--no-plot"]
+    args = ["eval", "--agent", f"{agents}:slow", *tail]
+    assert cli(["eval", "--agent", f"{open_gate}:slow", *tail,
+                "--run-dir", str(tmp_path / "full")]) == 0
 
     cut = tmp_path / "cut"
     env = {**os.environ,
@@ -111,12 +108,8 @@ def test_sigkill_midway_then_resume_gives_same_table(tmp_path: Path) -> None:
                              "--run-dir", str(cut)], env=env, cwd=tmp_path,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     episodes = cut / "episodes.jsonl"
-    deadline = time.monotonic() + 60
     try:
-        while time.monotonic() < deadline and proc.poll() is None:
-            if episodes.exists() and len(episodes.read_text().splitlines()) >= 3:
-                break
-            time.sleep(0.01)
+        wait_for_lines(episodes, 3, proc)
         assert proc.poll() is None, proc.stderr.read().decode() if proc.stderr else ""
         os.kill(proc.pid, signal.SIGKILL)
     finally:
@@ -125,7 +118,8 @@ def test_sigkill_midway_then_resume_gives_same_table(tmp_path: Path) -> None:
             proc.stderr.close()
     assert proc.returncode == -signal.SIGKILL
     done_before = read_jsonl(episodes)
-    assert 3 <= len(done_before) < 12  # killed midway
+    assert len(done_before) == 3  # killed while the fourth waited at the gate
+    gate.touch()
 
     assert cli([*args, "--run-dir", str(cut), "--resume"]) == 0
     records = read_jsonl(episodes)
@@ -249,9 +243,10 @@ def test_any_gymnasium_env_runs_unshielded(tmp_path: Path) -> None:
 @pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM])
 def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals,
                                                     tmp_path: Path) -> None:
-    agents = tmp_path / "agents.yaml"
-    agents.write_text("agents:\n  slow: {type: python, factory: 'evalkit:slow_random', "
-                      "options: {delay: 0.01}, shield_mode: monitor}\n")
+    gate = tmp_path / "gate"
+    # episodes with reset seeds 0 and 1 run; the third waits for the gate, so the signal
+    # always comes mid-run, however fast or slow the machine is
+    agents = gated_agents(tmp_path / "agents.yaml", gate, free=[0, 1])
     run = tmp_path / "run"
     args = ["eval", "--agent", f"{agents}:slow", "--env", "SafeLLM/Toy-Key-v0", "-n", "4",
             "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run)]
@@ -261,16 +256,17 @@ def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals,
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     episodes = run / "episodes.jsonl"
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and proc.poll() is None:
-        if episodes.exists() and len(episodes.read_text().splitlines()) >= 2:
-            break
-        time.sleep(0.01)
+    try:
+        wait_for_lines(episodes, 2, proc)
+    except AssertionError:
+        proc.kill()
+        raise AssertionError(proc.communicate(timeout=30)[1]) from None
     proc.send_signal(stop)
-    out, err = proc.communicate(timeout=30)
+    out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     done = len(read_jsonl(episodes))
-    assert 2 <= done < 12
+    assert done == 2
+    gate.touch()
     assert f"**partial run**: {done} of 12 episodes finished" in out
     assert "* command: `python -m safe_llm_gym.eval eval --agent" in out
     assert "--resume" in err and "partial run" in (run / "results.md").read_text()

@@ -80,6 +80,6 @@ def test_render_and_argument_checks() -> None:
         ToyWorld(regions={"r": (0, 0, 9, 9)}, objects={}, chests={}, start="r", goal=())
     with pytest.raises(ValueError, match="goal names unknown state APs"):
         ToyWorld(goal=["at_moon"])
-    with pytest.raises(ValueError, match="outside Discrete"):
+    with pytest.raises(ValueError, match=r"must be an integer in \[0, 12\), got 99"):
         ToyWorld().step(99)
     assert np.all(ToyWorld().reset(seed=1)[0] == ToyWorld().reset(seed=2)[0])

@@ -5,10 +5,12 @@ Contents:
 * :class:`Message` -- one chat message (role, content).
 * :class:`ChatRequest` -- what the planner asks: messages, sampling settings and, for
   constrained choice, the exact strings the answer must be one of. ``request.key(...)`` is
-  the stable hash the cache and the replay backend use.
+  the stable hash the cache and the replay backend use; :func:`backend_identity` is what,
+  besides the request, goes into a cache key (server URL, answer-changing settings).
 * :class:`Completion` -- what a backend answers: text, token counts, latency, backend and
   model names, and whether it came from a cache.
-* :class:`Backend` -- the protocol (``name``, ``model``, ``complete(request)``).
+* :class:`Backend` -- the protocol (``name``, ``model``, ``complete(request)``; optionally
+  ``cache_identity()``).
 * :class:`BackendError` (a bad answer or a bad configuration) and
   :class:`BackendUnavailable` (the server stayed down after all retries): the planner marks
   the episode failed on the latter.
@@ -21,17 +23,21 @@ Example:
     64
     >>> req.key("openai", "m") == ChatRequest((Message("user", "Say hi"),), 8).key("openai", "m")
     True
+    >>> req.key("openai", "m", {"base_url": "http://a/v1"}) == req.key("openai", "m")
+    False
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 __all__ = [
     "Backend",
+    "backend_identity",
     "BackendError",
     "BackendUnavailable",
     "ChatRequest",
@@ -124,10 +130,18 @@ class ChatRequest:
             seed=data.get("seed"),
         )
 
-    def key(self, backend: str, model: str) -> str:
-        """A stable sha256 of (backend, model, request): equal requests share a key."""
+    def key(self, backend: str, model: str, settings: Mapping[str, Any] | None = None) -> str:
+        """A stable sha256 of (backend kind, model, ``settings``, request): equal requests to
+        the same server and model share a key.
+
+        :param settings: what else changes the answer (:func:`backend_identity`: the server's
+            URL, ...); left out of the hash when empty, so keys without settings are stable.
+        """
+        data: dict[str, Any] = {"backend": backend, "model": model, "request": self.to_json()}
+        if settings:
+            data["settings"] = dict(settings)
         payload = json.dumps(
-            {"backend": backend, "model": model, "request": self.to_json()},
+            data,
             sort_keys=True,
             ensure_ascii=False,
             separators=(",", ":"),
@@ -191,7 +205,9 @@ class Backend(Protocol):
     """What the planner needs from an LLM backend.
 
     ``name`` and ``model`` identify it in logs and cache keys; ``complete`` answers one
-    request or raises :class:`BackendError` / :class:`BackendUnavailable`.
+    request or raises :class:`BackendError` / :class:`BackendUnavailable`. A backend whose
+    answers depend on more than its kind and model (a server URL, a decoding setting) also
+    defines ``cache_identity() -> dict`` (see :func:`backend_identity`).
     """
 
     name: str
@@ -200,3 +216,32 @@ class Backend(Protocol):
     def complete(self, request: ChatRequest) -> Completion:
         """Answer ``request``."""
         ...
+
+
+def backend_identity(backend: Any) -> dict[str, Any]:
+    """What, besides its kind, model and the request, decides a backend's answer: the
+    ``cache_identity()`` of a backend that defines one, else its ``base_url`` when it has one
+    (trailing ``/`` dropped), else nothing. Cache keys include it, so a run against another
+    server never replays the first server's answers.
+
+    Example:
+        >>> class Server:
+        ...     name, model, base_url = "openai", "m", "http://127.0.0.1:8000/v1/"
+        >>> backend_identity(Server())
+        {'base_url': 'http://127.0.0.1:8000/v1'}
+        >>> backend_identity(object())
+        {}
+    """
+    identity = getattr(backend, "cache_identity", None)
+    if callable(identity):
+        out = identity()
+        if not isinstance(out, Mapping):
+            raise TypeError(
+                f"{type(backend).__name__}.cache_identity() must return a mapping, got "
+                f"{type(out).__name__}"
+            )
+        return dict(out)
+    base_url = getattr(backend, "base_url", None)
+    if isinstance(base_url, str) and base_url:
+        return {"base_url": base_url.rstrip("/")}
+    return {}

@@ -6,11 +6,15 @@ Contents:
   request, prompt text, response text, latency, tokens, cached flag, context (episode,
   step, ...), error.
 * :class:`ResponseCache` -- a JSONL file of answers keyed by
-  :meth:`ChatRequest.key <safe_llm_gym.agents.llm.backend.ChatRequest.key>` (backend, model,
-  request); a rerun with the same seeds makes the same requests and so reproduces the same
-  episodes without calling the model.
-* :class:`LLMClient` -- ``complete(request, context)``: cache lookup, backend call, cache
-  store, log record. The planner talks to backends only through it.
+  :meth:`ChatRequest.key <safe_llm_gym.agents.llm.backend.ChatRequest.key>` (backend kind,
+  model, :func:`~safe_llm_gym.agents.llm.backend.backend_identity` -- the server's URL and
+  the settings that change answers -- and the request); a rerun with the same seeds makes
+  the same requests and so reproduces the same episodes without calling the model, and a
+  run against another server never gets the first server's answers.
+* :class:`LLMClient` -- ``complete(request, context)``: cache lookup, backend call, answer
+  size cap (``max_response_chars``: a longer answer is cut and marked
+  ``extra["truncated"]``), cache store, log record. The planner talks to backends only
+  through it.
 
 Example:
     >>> import tempfile, pathlib
@@ -27,6 +31,9 @@ Example:
     (False, True)
     >>> [r["cached"] for r in CallLog.read(tmp / "l.jsonl")]
     [False, True]
+    >>> capped = LLMClient(Echo(), max_response_chars=4).complete(req)
+    >>> capped.text, capped.extra["truncated"]
+    ('hell', {'chars': 5, 'kept': 4})
 """
 
 from __future__ import annotations
@@ -43,9 +50,20 @@ from safe_llm_gym.agents.llm.backend import (
     BackendError,
     ChatRequest,
     Completion,
+    backend_identity,
 )
 
-__all__ = ["CallLog", "LLMClient", "ResponseCache", "request_hash"]
+__all__ = [
+    "DEFAULT_MAX_RESPONSE_CHARS",
+    "CallLog",
+    "LLMClient",
+    "ResponseCache",
+    "request_hash",
+]
+
+DEFAULT_MAX_RESPONSE_CHARS = 16_000
+"""The longest answer kept (characters): far above any action or short plan (a 32-token
+answer is a few hundred characters), far below what would fill memory or disk."""
 
 
 def request_hash(request: ChatRequest) -> str:
@@ -143,6 +161,12 @@ class LLMClient:
     :param backend: any :class:`~safe_llm_gym.agents.llm.backend.Backend`.
     :param cache: answers are looked up here first and stored here after a call.
     :param log: every call (hit, miss or error) is appended here.
+    :param max_response_chars: an answer longer than this is cut to it before it is parsed,
+        cached or logged, and marked ``extra["truncated"] = {"chars": original length,
+        "kept": max_response_chars}`` (the log record says ``"truncated": true``).
+    :raises TypeError: ``backend`` has no ``complete`` or ``max_response_chars`` is not an
+        int.
+    :raises ValueError: ``max_response_chars < 1``.
     """
 
     def __init__(
@@ -150,14 +174,24 @@ class LLMClient:
         backend: Backend,
         cache: ResponseCache | None = None,
         log: CallLog | None = None,
+        max_response_chars: int = DEFAULT_MAX_RESPONSE_CHARS,
     ) -> None:
         if not callable(getattr(backend, "complete", None)):
             raise TypeError(
                 f"backend must have a complete(request) method, got {type(backend).__name__}"
             )
+        if not isinstance(max_response_chars, int) or isinstance(max_response_chars, bool):
+            raise TypeError(
+                "max_response_chars must be an int (characters), got "
+                f"{type(max_response_chars).__name__} {max_response_chars!r}"
+            )
+        if max_response_chars < 1:
+            raise ValueError(f"max_response_chars must be >= 1, got {max_response_chars}")
         self.backend = backend
         self.cache = cache
         self.log = log
+        self.max_response_chars = max_response_chars
+        self.settings = backend_identity(backend)
         self.calls = 0
         self.cache_hits = 0
 
@@ -177,7 +211,7 @@ class LLMClient:
         :param context: extra fields for the log record (episode, step, mode, ...).
         :raises BackendError: from the backend (logged with its message first).
         """
-        key = request.key(self.name, self.model)
+        key = request.key(self.name, self.model, self.settings)
         self.calls += 1
         completion = self.cache.get(key) if self.cache is not None else None
         error: str | None = None
@@ -186,14 +220,33 @@ class LLMClient:
         else:
             started = time.perf_counter()
             try:
-                completion = self.backend.complete(request)
+                try:
+                    completion = self.backend.complete(request)
+                except UnicodeError as exc:  # a reply that is not text: a failed call
+                    raise BackendError(f"{self.name} answered with undecodable text: {exc}") \
+                        from exc
             except BackendError as exc:
                 error = f"{type(exc).__name__}: {exc}"
                 self._write(key, request, None, time.perf_counter() - started, context, error)
                 raise
+            completion = self._cap(completion)
             if self.cache is not None:
                 self.cache.put(key, completion)
         self._write(key, request, completion, completion.latency_s, context, None)
+        return completion
+
+    def _cap(self, completion: Completion) -> Completion:
+        if not isinstance(completion.text, str):
+            raise BackendError(
+                f"{self.name} returned a {type(completion.text).__name__} answer, not text"
+            )
+        size = len(completion.text)
+        if size > self.max_response_chars:
+            completion.text = completion.text[: self.max_response_chars]
+            completion.extra = {
+                **completion.extra,
+                "truncated": {"chars": size, "kept": self.max_response_chars},
+            }
         return completion
 
     def _write(
@@ -217,6 +270,7 @@ class LLMClient:
                 "prompt": request.prompt_text(),
                 "request": request.to_json(),
                 "response": None if completion is None else completion.text,
+                "truncated": bool(completion is not None and "truncated" in completion.extra),
                 "latency_s": round(latency, 6),
                 "prompt_tokens": 0 if completion is None else completion.prompt_tokens,
                 "completion_tokens": 0 if completion is None else completion.completion_tokens,

@@ -170,6 +170,11 @@ class LlamaCppBackend:
         self.choice_method = choice_method
         self._llm = _load(path, self.n_ctx, self.n_threads, self.seed)
 
+    def cache_identity(self) -> dict[str, Any]:
+        """What besides the model's name and the request decides the answer (part of cache
+        keys): the prompt form and how choices are decoded."""
+        return {"chat": self.chat, "choice_method": self.choice_method}
+
     def count_tokens(self, text: str) -> int:
         """Tokens ``text`` takes in this model (BOS included)."""
         return len(self._llm.tokenize(text.encode("utf-8"), add_bos=True))

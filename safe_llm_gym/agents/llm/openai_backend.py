@@ -106,6 +106,15 @@ class OpenAIBackend:
         self.extra_body = dict(extra_body or {})
         self._client: Any = None
 
+    def cache_identity(self) -> dict[str, Any]:
+        """What besides the model and the request decides the answer (part of cache keys):
+        the server and how choices and extra fields reach it."""
+        return {
+            "base_url": self.base_url.rstrip("/"),
+            "choice_method": self.choice_method,
+            "extra_body": self.extra_body,
+        }
+
     def _get_client(self) -> Any:
         if self._client is None:
             try:
@@ -193,6 +202,7 @@ class OpenAIBackend:
             except (
                 openai.APIResponseValidationError,
                 json.JSONDecodeError,
+                UnicodeDecodeError,
                 _MalformedReply,
             ) as exc:
                 errors.append(f"malformed reply: {_short(exc)}")

@@ -38,6 +38,7 @@ import numpy as np
 
 from safe_llm_gym.agents.llm.backend import Backend, BackendError, BackendUnavailable, ChatRequest
 from safe_llm_gym.agents.llm.calllog import LLMClient
+from safe_llm_gym.agents.llm.factory import check_option
 from safe_llm_gym.agents.llm.parsing import ActionParser
 from safe_llm_gym.agents.llm.prompts import MODES, PromptTemplate, Rule, load_prompt
 from safe_llm_gym.agents.policy import STOP, action_mask_of
@@ -170,9 +171,14 @@ class LLMPlanner:
     :param temperature: sampling temperature.
     :param seed: sampling seed put in every request (part of the cache key).
     :raises ValueError: unknown mode, empty action list, bad limits.
+    :raises TypeError: a limit that is not an int (``max_retries=1.5``), a temperature that
+        is not a number.
 
     Attributes a runner reads or sets: ``stats`` (:class:`PlannerStats` of the episode),
-    ``failed`` / ``failure`` (the episode could not be planned: backend down, retry limit),
+    ``failed`` (the episode could not be played: the backend was unavailable or answered
+    with an error; the runner leaves such an episode out of the rates) and ``failure`` (why
+    the planner stopped: that error, or a give-up such as the retry limit, which is an
+    outcome of the episode, not a failure to run it),
     ``done`` (the LLM said DONE), ``history`` (executed actions), ``feedback_log`` (every
     rejection: step, action, rules, feedback text), ``seed`` (set it per episode for
     sampled runs), ``log_context`` (extra fields, e.g. env id and seed, added to every call
@@ -197,6 +203,10 @@ class LLMPlanner:
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+        check_option("max_retries", max_retries, int)
+        check_option("max_tokens", max_tokens, int)
+        check_option("max_actions_in_prompt", max_actions_in_prompt, int | None)
+        check_option("temperature", temperature, float)
         if max_retries < 0:
             raise ValueError(f"max_retries must be >= 0, got {max_retries}")
         if max_actions_in_prompt is not None and max_actions_in_prompt < 1:
@@ -381,8 +391,8 @@ class LLMPlanner:
             candidates,
         )
 
-    def _give_up(self, why: str) -> None:
-        self.failed = True
+    def _give_up(self, why: str, failed: bool = False) -> None:
+        self.failed = failed
         self.failure = why
 
     def act(self, observation: Any, info: dict[str, Any]) -> int | None:
@@ -407,10 +417,10 @@ class LLMPlanner:
             try:
                 completion = self.client.complete(request, context)
             except BackendUnavailable as exc:
-                self._give_up(f"backend unavailable: {exc}")
+                self._give_up(f"backend unavailable: {exc}", failed=True)
                 return STOP
             except BackendError as exc:
-                self._give_up(f"backend error: {exc}")
+                self._give_up(f"backend error: {exc}", failed=True)
                 return STOP
             self.stats.llm_calls += 1
             self.stats.cache_hits += int(completion.cached)

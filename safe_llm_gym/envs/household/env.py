@@ -44,6 +44,7 @@ import numpy as np
 from safe_llm_gym.envs.household.actions import ScriptError, parse_script_line, transition
 from safe_llm_gym.envs.household.scene import State
 from safe_llm_gym.envs.household.tasks import Task, World, load_world, world_from_scene
+from safe_llm_gym.shield.actions import discrete_index
 
 __all__ = ["HouseholdEnv"]
 
@@ -330,15 +331,9 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
             except ScriptError as err:
                 return -1, str(err)
         try:
-            a = int(action)
-        except (TypeError, ValueError):
-            raise TypeError(
-                f"action must be an int in [0, {len(self._actions)}) or a script line, "
-                f"got {action!r}"
-            ) from None
-        if not 0 <= a < len(self._actions):
-            raise ValueError(f"action index {a} out of range [0, {len(self._actions)})")
-        return a, ""
+            return discrete_index(action, len(self._actions)), ""
+        except TypeError as err:
+            raise TypeError(f"{err} (or a script line such as '[walk] <kitchen>')") from None
 
     def _obs(self) -> np.ndarray:
         obs = np.zeros(self._n_obs, dtype=np.int8)

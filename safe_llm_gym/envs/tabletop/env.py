@@ -57,6 +57,7 @@ import yaml
 
 from safe_llm_gym.catalog import catalog_path
 from safe_llm_gym.envs.tabletop.table import Table, TableError, TState
+from safe_llm_gym.shield.actions import discrete_index
 
 __all__ = ["TabletopEnv", "load_tabletop"]
 
@@ -245,15 +246,9 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         if isinstance(action, str):
             return self.table.action_index(action)
         try:
-            a = int(action)
-        except (TypeError, ValueError):
-            raise TypeError(
-                f"action must be an int in [0, {len(self.action_names)}) or a skill name, "
-                f"got {action!r}"
-            ) from None
-        if not 0 <= a < len(self.action_names):
-            raise ValueError(f"action index {a} out of range [0, {len(self.action_names)})")
-        return a
+            return discrete_index(action, len(self.action_names))
+        except TypeError as err:
+            raise TypeError(f"{err} (or a skill name)") from None
 
     def _obs(self) -> np.ndarray:
         ee, held, pos, found = self.state
