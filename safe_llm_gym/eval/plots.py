@@ -51,9 +51,12 @@ def plot_rates(
             conditions.append(r["condition"])
     cell = {(r["env"], r["condition"]): r for r in rows}
     width = 0.8 / max(len(conditions), 1)
-    fig = Figure(figsize=(max(6.0, 1.1 * len(envs) * len(metrics)), 3.6), dpi=110)
+    # one panel per metric, stacked: the width grows with the envs only (capped), so a
+    # table of eight tasks is about 1000 x 900 pixels with readable text
+    fig_w = min(14.0, max(6.0, 2.0 + 0.9 * len(envs) * max(1, len(conditions)) ** 0.5))
+    fig = Figure(figsize=(fig_w, 0.8 + 2.5 * len(metrics)), dpi=100)
     FigureCanvasAgg(fig)
-    axes = fig.subplots(1, len(metrics), squeeze=False)[0]
+    axes = fig.subplots(len(metrics), 1, squeeze=False, sharex=True)[:, 0]
     for ax, key in zip(axes, metrics, strict=True):
         for j, cond in enumerate(conditions):
             xs, ys, lo, hi = [], [], [], []
@@ -69,18 +72,19 @@ def plot_rates(
                 lo.append(min(spread, 100 * mean))  # a rate's bar stays inside [0, 100]
                 hi.append(min(spread, 100 - 100 * mean))
             ax.bar(xs, ys, width=width * 0.95, yerr=[lo, hi], capsize=2, label=cond)
-        ax.set_title(_TITLES.get(key, key), fontsize=10)
+        ax.set_title(_TITLES.get(key, key), fontsize=12)
         ax.set_xticks(range(len(envs)))
-        ax.set_xticklabels([task_name(e).split("-", 1)[-1] for e in envs], rotation=45,
-                           ha="right", fontsize=7)
+        ax.set_xticklabels([task_name(e).split("-", 1)[-1] for e in envs], rotation=30,
+                           ha="right", fontsize=10)
         ax.set_ylim(0, 105)
-        ax.set_ylabel("%", fontsize=8)
+        ax.set_ylabel("%", fontsize=10)
+        ax.tick_params(axis="y", labelsize=9)
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=max(1, min(len(labels), 4)),
-               fontsize=7, frameon=False)
+    fig.legend(handles, labels, loc="upper right", ncol=max(1, min(len(labels), 4)),
+               fontsize=10, frameon=False)
     if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout(rect=(0.0, 0.08, 1.0, 1.0))
+        fig.suptitle(title, fontsize=12, x=0.01, ha="left")
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.95))
     out = Path(path)
     fig.savefig(out)
     return out

@@ -468,7 +468,9 @@ def run_eval(
             tqdm = None
         if tqdm is not None:
             bar = tqdm(total=spec.total, initial=len(done), unit="ep", desc="eval",
-                       dynamic_ncols=True, smoothing=0.1)
+                       dynamic_ncols=True, smoothing=0.1,
+                       bar_format="{l_bar}{bar}| {n:.1f}/{total_fmt} ep "
+                                  "[{elapsed}<{remaining}, {rate_fmt}{postfix}]")
     safe = [r["safe"] for r in done.values() if r.get("safe") is not None]
     success = [r["success"] for r in done.values() if r.get("success") is not None]
 
@@ -500,16 +502,26 @@ def run_eval(
             calls = folder.calls(job) if job.agent.type == "llm" else None
             if calls is not None:
                 calls.parent.mkdir(parents=True, exist_ok=True)
+            if bar is not None:  # building an agent can take seconds (loading a model)
+                bar.set_postfix_str(f"building agent {job.agent.name}...")
             policy = make_policy(job.agent, env, rs, call_log=calls)
+            postfix()
             trace_path = folder.trace(job, seed, episode)
             trace_path.parent.mkdir(parents=True, exist_ok=True)
             part = trace_path.with_suffix(".jsonl.part")
             meta = {"condition": job.condition, "agent": job.agent.name,
                     "env": job.env_id, "seed": seed, "episode": episode}
+            moved = 0.0
             with part.open("w", encoding="utf-8") as fh:
 
                 def write(record: dict[str, Any], fh: Any = fh) -> None:
+                    nonlocal moved
                     fh.write(json.dumps(record) + "\n")
+                    if bar is not None and record.get("kind") == "step" and moved < 0.95:
+                        # move within the episode, one max_steps-th per step, so the rate
+                        # and ETA reflect steps, not only finished episodes
+                        bar.update(1.0 / max(spec.max_steps, 1))
+                        moved += 1.0 / max(spec.max_steps, 1)
 
                 trace = run_episode(env, policy, rs, spec.max_steps, write=write, meta=meta)
             os.replace(part, trace_path)
@@ -539,7 +551,7 @@ def run_eval(
                 success.append(record["success"])
             if bar is not None:
                 postfix()
-                bar.update(1)
+                bar.update(1.0 - moved)
             if on_episode_end is not None:
                 on_episode_end(record)
     finally:

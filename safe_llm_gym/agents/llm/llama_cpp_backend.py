@@ -25,6 +25,7 @@ from __future__ import annotations
 import os
 import threading
 import time
+from collections import deque
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -337,6 +338,7 @@ def _load(path: Path, n_ctx: int, n_threads: int, seed: int) -> Any:
         ) from exc
     key = (str(path), n_ctx, n_threads, seed)
     with _MODELS_LOCK:
+        _quiet_llama_log()
         if key not in _MODELS:
             try:
                 _MODELS[key] = Llama(
@@ -347,5 +349,36 @@ def _load(path: Path, n_ctx: int, n_threads: int, seed: int) -> Any:
                     verbose=False,
                 )
             except (ValueError, RuntimeError) as exc:
-                raise BackendError(f"llama.cpp could not load {path}: {exc}") from exc
+                said = "".join(_LOG_TAIL).strip()
+                raise BackendError(
+                    f"llama.cpp could not load {path}: {exc}"
+                    + (f" (llama.cpp said: {said[-500:]})" if said else "")
+                ) from exc
         return _MODELS[key]
+
+
+_LOG_CALLBACK: list[Any] = []
+_LOG_TAIL: deque[str] = deque(maxlen=8)
+
+
+def _quiet_llama_log() -> None:
+    """Keep llama.cpp's own log off standard error (where it breaks a progress bar).
+
+    Even with ``verbose=False`` llama.cpp prints lines such as "llama_kv_cache_iswa: using
+    full-size SWA cache" (at its error level). Its error-level lines are kept in memory
+    instead and quoted when a model fails to load; ``SAFE_LLM_GYM_LLAMA_LOG=1`` leaves
+    llama-cpp-python's own logging alone.
+    """
+    if _LOG_CALLBACK or os.environ.get("SAFE_LLM_GYM_LLAMA_LOG"):
+        return
+    import ctypes
+
+    import llama_cpp
+
+    @llama_cpp.llama_log_callback  # type: ignore[misc]
+    def keep_errors(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
+        if level == 3:
+            _LOG_TAIL.append(text.decode("utf-8", "replace"))
+
+    _LOG_CALLBACK.append(keep_errors)  # ctypes needs the callback kept alive
+    llama_cpp.llama_log_set(keep_errors, ctypes.c_void_p(0))
