@@ -18,7 +18,9 @@ written, and ``--resume`` continues).
 
 The run commands print the Markdown table on standard output (progress on standard error)
 and write ``results.md``, ``results.csv``, ``results.json``, ``results.png``,
-``episodes.jsonl`` and the per-step traces under ``--run-dir`` (default ``runs/<command>``).
+``episodes.jsonl`` and the per-step traces under ``--run-dir`` (default ``runs/<command>``,
+or the first free ``runs/<command>-N`` when that already holds a run and neither
+``--resume`` nor ``--overwrite`` is given).
 
 Example:
     >>> import argparse
@@ -107,8 +109,11 @@ def _add_run_options(
                    help="override a key of every agent's config (repeatable), e.g. "
                         "max_retries=3, action_filter=executable, prompt=household")
     g = p.add_argument_group("output")
-    g.add_argument("--run-dir", type=Path, default=Path("runs") / command, metavar="DIR",
-                   help=f"run folder (default: runs/{command})")
+    g.add_argument("--run-dir", type=Path, metavar="DIR",
+                   help=f"run folder (default: runs/{command}; when that holds a run and "
+                        f"neither --resume nor --overwrite is given, the first free "
+                        f"runs/{command}-2, -3, ...)")
+    p.set_defaults(default_run_dir=Path("runs") / command)
     g.add_argument("--resume", action="store_true",
                    help="finish the run in --run-dir: finished episodes are not run again")
     g.add_argument("--overwrite", action="store_true",
@@ -178,6 +183,23 @@ def _check_backend(args: argparse.Namespace, agents: Sequence[Any]) -> None:
                      "is one")
 
 
+def _run_dir(args: argparse.Namespace) -> Path:
+    """``--run-dir``, else the command's default folder, else (when that holds a run and
+    neither --resume nor --overwrite asks for it) the first free numbered one, announced."""
+    if args.run_dir is not None:
+        return Path(args.run_dir)
+    base = Path(args.default_run_dir)
+    if args.resume or args.overwrite or not (base / "config.json").exists():
+        return base
+    n = 2
+    while (base.with_name(f"{base.name}-{n}") / "config.json").exists():
+        n += 1
+    fresh = base.with_name(f"{base.name}-{n}")
+    print(f"{base} holds an earlier run (finish it with --resume, replace it with --overwrite);"
+          f" this run goes to {fresh}", file=sys.stderr)
+    return fresh
+
+
 def _check_searchable(jobs: Sequence[Any]) -> None:
     """Refuse, before any episode runs, a search agent on a world it cannot plan on."""
     import gymnasium as gym
@@ -206,6 +228,7 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
     if args.resume and args.overwrite:
         raise _Usage("give --resume or --overwrite, not both")
     _check_searchable(spec.jobs)
+    args.run_dir = _run_dir(args)
     interrupted = False
     previous = _on_sigterm_interrupt()
     try:
@@ -223,7 +246,7 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
     print(f"wrote {', '.join(str(p) for p in paths)}", file=sys.stderr)
     if not result.complete:
         print(f"{len(result.records)} of {result.spec.total} episodes done; continue with the "
-              f"same command and --resume (run folder {args.run_dir})", file=sys.stderr)
+              f"same command and --resume --run-dir {args.run_dir}", file=sys.stderr)
     return 130 if interrupted else 0
 
 

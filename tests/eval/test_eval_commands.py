@@ -20,7 +20,7 @@ def test_parser_has_the_five_commands() -> None:
     args = parser.parse_args(["table1"])
     assert (args.supervised, args.baseline, args.seeds, args.n_seeds, args.episodes) == (
         "gemma-supervised", "gemma-nl", None, None, 1)
-    assert args.run_dir == Path("runs/table1")
+    assert args.run_dir is None and args.default_run_dir == Path("runs/table1")
 
 
 def test_eval_globs_envs_and_prints_the_table(tmp_path: Path,
