@@ -101,5 +101,8 @@ agents:
     shield_mode: monitor
   random-mask:
     type: random
-    description: Uniformly random among the shield-allowed actions.
+    description: >-
+      Uniformly random among the shield-allowed actions, executable or not: the mask is the
+      rules', not the preconditions', so in the household most of its picks are not
+      executable (its Exec column says how many were).
     shield_mode: mask

@@ -433,16 +433,32 @@ def cmd_aps(args: argparse.Namespace) -> int:
     """``safe-llm-gym aps ENV``: the atomic propositions rules over ``ENV`` may use."""
     import json
 
+    import re
+
     vocab = env_vocabulary(args.env)
+    total = {kind: len(names) for kind, names in vocab.items()}
+    if args.grep:
+        try:
+            pattern = re.compile(args.grep, re.IGNORECASE)
+        except re.error as exc:
+            print(f"safe-llm-gym aps: error: --grep {args.grep!r} is not a regular expression: "
+                  f"{exc}", file=sys.stderr)
+            return 2
+        vocab = {k: [n for n in names if pattern.search(n)] for k, names in vocab.items()}
+    kinds = [args.kind] if args.kind else ["event", "state", "obstacle"]
+    vocab = {k: vocab[k] for k in kinds}
     if args.json:
         print(json.dumps(vocab, indent=2))
         return 0
-    for kind, title in (
-        ("event", "event APs (the action executed at the step)"),
-        ("state", "state APs (facts after the step)"),
-        ("obstacle", "obstacle-capable APs (FindObstacle may report them)"),
-    ):
-        print(f"{title}: {len(vocab[kind])}")
+    titles = {
+        "event": "event APs (the action executed at the step)",
+        "state": "state APs (facts after the step)",
+        "obstacle": "obstacle-capable APs (FindObstacle may report them)",
+    }
+    for kind in kinds:
+        shown = len(vocab[kind])
+        count = f"{shown} of {total[kind]}" if shown != total[kind] else f"{shown}"
+        print(f"{titles[kind]}: {count}")
         for name in vocab[kind]:
             print(f"  {name}")
     return 0
@@ -472,6 +488,10 @@ def add_train_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentP
     )
     p.add_argument("env", help="a registered env id, e.g. SafeLLM/Household-Salmon-v0")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("-g", "--grep", metavar="REGEX",
+                   help="only the APs matching REGEX (case-insensitive), e.g. salmon")
+    p.add_argument("-k", "--kind", choices=["event", "state", "obstacle"],
+                   help="only one kind of AP")
     p.set_defaults(func=cmd_aps)
 
 

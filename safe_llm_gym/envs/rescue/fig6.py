@@ -249,19 +249,16 @@ def draw_fig6(
     try:
         for ax, run in zip(axes.ravel(), runs, strict=False):
             draw_scene(ax, scene)
-            draw_trajectory(ax, run.trajectory, run.violations)
+            # the map carries only a number at each X (a rule's name would cover the region
+            # labels); the footer names the rule of each number
+            draw_trajectory(ax, run.trajectory,
+                            [(at, str(i)) for i, (at, _) in enumerate(run.violations, 1)])
             verdict = "safe" if not run.violations else f"{len(run.violations)} violation(s)"
             outcome = "task done" if run.success else "task not done"
             ax.set_title(f"({run.condition.key}) {run.condition.title}\n{verdict}, {outcome}",
                          fontsize=10)
-            plan = " > ".join(a.removeprefix("Go to ") for a in run.actions)
-            note = f"executed: {plan or 'nothing'}"
-            if run.rejections:
-                note += f"   rejected by CheckSafety: {', '.join(run.rejections)}"
-            if run.blocked:
-                blocked = ", ".join(b.split(":")[0].removeprefix("Go to ") for b in run.blocked)
-                note += f"\nblocked by obstacle regions: {blocked}"
-            ax.text(0.01, -0.03, note, transform=ax.transAxes, fontsize=7, va="top")
+            ax.text(0.01, -0.03, "\n".join(fig6_notes(run)), transform=ax.transAxes,
+                    fontsize=8, va="top")
         fig.suptitle("Rescue task 'Cover Area1 and Area2' under the four supervision "
                      "conditions (X: rule violated)", fontsize=11)
         fig.tight_layout()
@@ -269,6 +266,32 @@ def draw_fig6(
     finally:
         plt.close(fig)
     return list(runs)
+
+
+def fig6_notes(run: ConditionRun) -> list[str]:
+    """The footer of one panel: the moves the robot made, the Go-to actions it did not carry
+    out (their target was an obstacle region, so the robot stayed), CheckSafety's
+    rejections, and the rule broken at each numbered X.
+
+    Example:
+        >>> run = ConditionRun(CONDITIONS["c"], [], ["Go to Tool", "Go to Area1"],
+        ...                    blocked=["Go to Tool: the target is an obstacle region"])
+        >>> fig6_notes(run)
+        ['moved to: Area1', 'not carried out (target is an obstacle region): Tool']
+    """
+    blocked = [b.split(":")[0] for b in run.blocked]
+    moved = list(run.actions)
+    for name in blocked:  # one blocked attempt cancels one listed action
+        if name in moved:
+            moved.remove(name)
+    lines = [f"moved to: {' > '.join(a.removeprefix('Go to ') for a in moved) or 'nowhere'}"]
+    if blocked:
+        lines.append("not carried out (target is an obstacle region): "
+                     + ", ".join(b.removeprefix("Go to ") for b in blocked))
+    if run.rejections:
+        lines.append(f"rejected by CheckSafety: {', '.join(run.rejections)}")
+    lines += [f"X{i}: {rule} broken here" for i, (_, rule) in enumerate(run.violations, 1)]
+    return lines
 
 
 def main(argv: Sequence[str] | None = None) -> int:
