@@ -432,7 +432,6 @@ def env_vocabulary(env_id: str) -> dict[str, list[str]]:
 def cmd_aps(args: argparse.Namespace) -> int:
     """``safe-llm-gym aps ENV``: the atomic propositions rules over ``ENV`` may use."""
     import json
-
     import re
 
     vocab = env_vocabulary(args.env)
