@@ -50,3 +50,15 @@ def test_aps_command_names_the_known_ids_for_an_unknown_one(
     assert main(["aps", "SafeLLM/Nope-v0"]) == 2
     err = capsys.readouterr().err
     assert "SafeLLM/Rescue-v0" in err and "Traceback" not in err
+
+
+def test_aps_filters_by_pattern_and_kind(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["aps", "SafeLLM/Household-Salmon-v0"]) == 0
+    everything = capsys.readouterr().out.splitlines()
+    assert main(["aps", "SafeLLM/Household-Salmon-v0", "--grep", "SALMON.*microwave",
+                 "--kind", "event"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "event APs (the action executed at the step): 1 of 746"
+    assert lines[1:] == ["  putin_salmon_microwave"] and len(everything) > 1000
+    assert main(["aps", "SafeLLM/Household-Salmon-v0", "--grep", "(", "--json"]) == 2
+    assert "not a regular expression" in capsys.readouterr().err
