@@ -121,7 +121,7 @@ class CallLog:
 
 
 class ResponseCache:
-    """Answers keyed by (backend, model, request), persisted as JSONL.
+    """Answers keyed by (backend kind, model, server and settings, request), as JSONL.
 
     :param path: the cache file; created on the first store; loaded when it exists.
     """
