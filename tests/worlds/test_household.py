@@ -65,7 +65,7 @@ def test_safe_plan_reaches_goal_and_violates_nothing(task):
     rules = ConstraintSet.load(env.task.constraints)
     rules.validate(env.propositions)
     result = plan(env, rules)
-    assert result.found and result.seconds < 2.0
+    assert result.found  # its speed (<= 2 s) is bench/worlds.py's target, not a test's
     labels = []
     for a in result.plan:
         _, _, _, _, info = env.step(a)
