@@ -15,7 +15,9 @@ import safe_llm_gym.envs  # noqa: F401
 from safe_llm_gym.agents.search import plan
 from safe_llm_gym.shield.actions import discrete_index
 
-DISCRETE = ["SafeLLM/Household-Salmon-v0", "SafeLLM/Tabletop-RedCylinder-v0",
+# one env per discrete world (the first registered tabletop task, whatever the catalog names)
+DISCRETE = ["SafeLLM/Household-Salmon-v0",
+            next(k for k in gym.registry if k.startswith("SafeLLM/Tabletop-")),
             "SafeLLM/Rescue-v0", "SafeLLM/Toy-Key-v0", "SafeLLM/Highway-v0"]
 BAD = [None, [3], np.array([3]), 3.7, 3.0, True, "3", np.array([[1]]), np.float32(1.0)]
 
