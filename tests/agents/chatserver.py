@@ -1,4 +1,8 @@
-"""A real OpenAI-compatible HTTP server on 127.0.0.1 with scripted answers (for tests)."""
+"""A real OpenAI-compatible HTTP server on 127.0.0.1 with scripted answers (for tests).
+
+It answers ``POST /v1/chat/completions`` with a chat completion and ``POST /v1/completions``
+with a text completion whose text is the scripted content.
+"""
 
 from __future__ import annotations
 
@@ -30,9 +34,11 @@ class ScriptedServer:
     script: list[Reply] = field(default_factory=list)
     responder: Callable[[dict[str, Any]], Reply] | None = None
     requests: list[dict[str, Any]] = field(default_factory=list)
+    paths: list[str] = field(default_factory=list)
 
-    def next_reply(self, body: dict[str, Any]) -> Reply:
+    def next_reply(self, body: dict[str, Any], path: str = "/v1/chat/completions") -> Reply:
         self.requests.append(body)
+        self.paths.append(path)
         if self.responder is not None:
             return self.responder(body)
         if not self.script:
@@ -40,20 +46,19 @@ class ScriptedServer:
         return self.script.pop(0)
 
 
-def _completion(content: str, model: str) -> bytes:
+def _completion(content: str, model: str, chat: bool = True) -> bytes:
+    choice: dict[str, Any] = {"index": 0, "finish_reason": "stop"}
+    if chat:
+        choice["message"] = {"role": "assistant", "content": content}
+    else:
+        choice["text"] = content
     return json.dumps(
         {
-            "id": "chatcmpl-test",
-            "object": "chat.completion",
+            "id": "chatcmpl-test" if chat else "cmpl-test",
+            "object": "chat.completion" if chat else "text_completion",
             "created": int(time.time()),
             "model": model,
-            "choices": [
-                {
-                    "index": 0,
-                    "message": {"role": "assistant", "content": content},
-                    "finish_reason": "stop",
-                }
-            ],
+            "choices": [choice],
             "usage": {"prompt_tokens": 11, "completion_tokens": 3, "total_tokens": 14},
         }
     ).encode()
@@ -70,17 +75,18 @@ def serve() -> tuple[ScriptedServer, Callable[[], None]]:
         def do_POST(self) -> None:
             length = int(self.headers.get("content-length", 0))
             body = json.loads(self.rfile.read(length) or b"{}")
-            if not self.path.endswith("/chat/completions"):
+            if not self.path.endswith("/completions"):
                 self.send_response(404)
                 self.end_headers()
                 return
-            reply = state["server"].next_reply(body)
+            chat = self.path.endswith("/chat/completions")
+            reply = state["server"].next_reply(body, self.path)
             if reply.delay:
                 time.sleep(reply.delay)
             payload = (
                 reply.raw
                 if reply.raw is not None
-                else _completion(reply.content or "", str(body.get("model")))
+                else _completion(reply.content or "", str(body.get("model")), chat)
             )
             try:
                 self.send_response(reply.status)

@@ -1,23 +1,34 @@
-"""The ``openai`` backend: any OpenAI-compatible chat-completions server.
+"""The ``openai`` backend: any OpenAI-compatible server, chat or text completions.
 
-Works with OpenAI, vLLM, Ollama's ``/v1``, llama.cpp's ``llama-server`` and anything else that
-speaks ``POST {base_url}/chat/completions``. It uses the ``openai`` client with the client's
-own retries switched off and retries itself, with exponential backoff, on timeouts,
-connection errors, HTTP 429 (honouring ``Retry-After``), HTTP 5xx and malformed replies.
-When every retry fails it raises :class:`~safe_llm_gym.agents.llm.backend.BackendUnavailable`
-(the planner then records the episode as failed).
+Works with OpenAI, vLLM, Ollama's ``/v1``, llama.cpp's ``llama-server``,
+``python -m llama_cpp.server`` and anything else that speaks ``POST
+{base_url}/chat/completions`` (``endpoint="chat"``, for instruction-tuned models) or ``POST
+{base_url}/completions`` (``endpoint="completions"``, for base models: the prompt is sent as
+the same plain text, with the same stop strings, as the local ``llama_cpp`` backend sends
+it). It uses the ``openai`` client with the client's own retries switched off and retries
+itself, with exponential backoff, on timeouts, connection errors, HTTP 429 (honouring
+``Retry-After``), HTTP 5xx and malformed replies. When every retry fails it raises
+:class:`~safe_llm_gym.agents.llm.backend.BackendUnavailable` (the planner then records the
+episode as failed). A refusal that says a request field is not supported
+(:func:`~safe_llm_gym.agents.llm.choice.is_capability_error`) is not retried: it is a
+:class:`~safe_llm_gym.agents.llm.backend.BackendError`, or, during constrained choice, the
+cue to try the next way.
 
-Constrained choice (``request.choices``) is sent as a JSON-schema ``enum``
-(``choice_method="json_schema"``, OpenAI / vLLM / llama.cpp server), as vLLM's
-``guided_choice`` (``"guided_choice"``), or not at all (``"none"``: the planner's parser maps
-free text onto the choices).
+Constrained choice (``request.choices``): with ``choice_method="auto"`` (the default) the
+backend negotiates with the server (:mod:`~safe_llm_gym.agents.llm.choice`: ``json_schema``,
+``json_object`` + schema, a GBNF ``grammar``, vLLM's ``guided_choice``, then free text
+parsed by the planner), remembers per server what worked, and records the way it used in
+``Completion.extra["choice_method"]`` (and so in the call log); the ways the server did not
+take, and why, are in ``extra["choice_negotiation"]``. Naming one way pins it.
 
 Contents: :class:`OpenAIBackend`.
 
 Example:
     >>> b = OpenAIBackend(model="m", base_url="http://127.0.0.1:9/v1", api_key="x")
-    >>> (b.name, b.model, b.base_url)
-    ('openai', 'm', 'http://127.0.0.1:9/v1')
+    >>> (b.name, b.model, b.base_url, b.endpoint)
+    ('openai', 'm', 'http://127.0.0.1:9/v1', 'chat')
+    >>> OpenAIBackend(model="m", base_url="http://127.0.0.1:9/v1", endpoint="completions").name
+    'openai-completions'
 """
 
 from __future__ import annotations
@@ -33,14 +44,22 @@ from safe_llm_gym.agents.llm.backend import (
     ChatRequest,
     Completion,
 )
+from safe_llm_gym.agents.llm.choice import (
+    CHOICE_METHODS,
+    ENDPOINTS,
+    NEGOTIATED,
+    NEGOTIATION_ORDER,
+    choice_fields,
+    choice_max_tokens,
+    is_capability_error,
+    read_choice,
+)
 
-__all__ = ["CHOICE_METHODS", "OpenAIBackend"]
-
-CHOICE_METHODS = ("json_schema", "guided_choice", "none")
+__all__ = ["CHOICE_METHODS", "ENDPOINTS", "OpenAIBackend"]
 
 
 class OpenAIBackend:
-    """Chat completions from an OpenAI-compatible server.
+    """Chat or text completions from an OpenAI-compatible server.
 
     :param model: model name; default ``$SAFE_LLM_GYM_OPENAI_MODEL``, then ``$OPENAI_MODEL``.
     :param base_url: server URL ending in ``/v1``; default ``$SAFE_LLM_GYM_OPENAI_BASE_URL``,
@@ -51,8 +70,15 @@ class OpenAIBackend:
     :param max_retries: retries after the first attempt (0 = try once).
     :param backoff: seconds before the first retry; doubles every retry.
     :param max_backoff: cap on one wait (also caps a server's ``Retry-After``).
-    :param choice_method: how ``request.choices`` reach the server (:data:`CHOICE_METHODS`).
-    :param extra_body: extra JSON fields sent with every request.
+    :param choice_method: how ``request.choices`` reach the server: ``"auto"`` negotiates
+        (see the module docstring); one of
+        :data:`~safe_llm_gym.agents.llm.choice.NEGOTIATION_ORDER` pins that way.
+    :param extra_body: extra JSON fields sent with every request (e.g. ``{"repeat_penalty":
+        1.0}``: ``python -m llama_cpp.server`` defaults to 1.1, the local backend to 1.0).
+    :param endpoint: ``"chat"`` (``/chat/completions``, messages through the server's chat
+        template: instruction-tuned models) or ``"completions"`` (``/completions``, the
+        messages joined into one plain-text prompt: base models). The backend's ``name`` is
+        ``"openai"`` or ``"openai-completions"`` (so the two never share cached answers).
     :raises ValueError: no model name was given or found in the environment, or a bad option.
     """
 
@@ -67,8 +93,9 @@ class OpenAIBackend:
         max_retries: int = 4,
         backoff: float = 1.0,
         max_backoff: float = 30.0,
-        choice_method: str = "json_schema",
+        choice_method: str = "auto",
         extra_body: dict[str, Any] | None = None,
+        endpoint: str = "chat",
     ) -> None:
         env = os.environ
         model = model or env.get("SAFE_LLM_GYM_OPENAI_MODEL") or env.get("OPENAI_MODEL")
@@ -80,6 +107,11 @@ class OpenAIBackend:
         if choice_method not in CHOICE_METHODS:
             raise ValueError(
                 f"choice_method must be one of {CHOICE_METHODS}, got {choice_method!r}"
+            )
+        if endpoint not in ENDPOINTS:
+            raise ValueError(
+                f"endpoint must be one of {ENDPOINTS} (chat for instruction-tuned models, "
+                f"completions for base models), got {endpoint!r}"
             )
         if timeout <= 0:
             raise ValueError(f"timeout must be > 0 seconds, got {timeout}")
@@ -104,6 +136,9 @@ class OpenAIBackend:
         self.max_backoff = float(max_backoff)
         self.choice_method = choice_method
         self.extra_body = dict(extra_body or {})
+        self.endpoint = endpoint
+        if endpoint == "completions":
+            self.name = "openai-completions"
         self._client: Any = None
 
     def _get_client(self) -> Any:
@@ -122,35 +157,46 @@ class OpenAIBackend:
             )
         return self._client
 
-    def _body(self, request: ChatRequest) -> tuple[dict[str, Any], dict[str, Any]]:
-        kwargs: dict[str, Any] = {
-            "model": self.model,
-            "messages": [{"role": m.role, "content": m.content} for m in request.messages],
-            "max_tokens": request.max_tokens,
-            "temperature": request.temperature,
-        }
-        if request.stop:
+    def _body(
+        self, request: ChatRequest, method: str
+    ) -> tuple[dict[str, Any], dict[str, Any]]:
+        kwargs: dict[str, Any] = {"model": self.model}
+        if self.endpoint == "chat":
+            kwargs["messages"] = [{"role": m.role, "content": m.content} for m in request.messages]
+        else:
+            kwargs["prompt"] = request.prompt_text()
+        kwargs["max_tokens"] = request.max_tokens
+        kwargs["temperature"] = request.temperature
+        extra = dict(self.extra_body)
+        if request.choices is not None and method != "none":
+            # a constrained answer ends where the constraint ends: no stop strings (a JSON
+            # answer may hold one), and room for the longest choice
+            extra.update(choice_fields(method, request.choices, self.endpoint))
+            kwargs["max_tokens"] = choice_max_tokens(method, request.choices, request.max_tokens)
+        elif request.stop:
             kwargs["stop"] = list(request.stop)
         if request.seed is not None:
             kwargs["seed"] = request.seed
-        extra = dict(self.extra_body)
-        if request.choices is not None and self.choice_method == "json_schema":
-            kwargs["response_format"] = {
-                "type": "json_schema",
-                "json_schema": {
-                    "name": "action_choice",
-                    "strict": True,
-                    "schema": {
-                        "type": "object",
-                        "properties": {"action": {"type": "string", "enum": list(request.choices)}},
-                        "required": ["action"],
-                        "additionalProperties": False,
-                    },
-                },
-            }
-        elif request.choices is not None and self.choice_method == "guided_choice":
-            extra["guided_choice"] = list(request.choices)
         return kwargs, extra
+
+    def _methods(self, request: ChatRequest) -> tuple[str, ...]:
+        """The choice methods to try for ``request``, in order."""
+        if request.choices is None:
+            return ("none",)
+        if self.choice_method != "auto":
+            return (self.choice_method,)
+        known = NEGOTIATED.get(self.server_key)
+        return NEGOTIATION_ORDER[NEGOTIATION_ORDER.index(known) if known else 0 :]
+
+    @property
+    def server_key(self) -> tuple[str, str, str]:
+        """What the negotiated choice method is remembered under: (URL, model, endpoint)."""
+        return (self.base_url, self.model, self.endpoint)
+
+    def _create(self, client: Any, request: ChatRequest, method: str) -> Any:
+        kwargs, extra = self._body(request, method)
+        api = client.chat.completions if self.endpoint == "chat" else client.completions
+        return api.create(**kwargs, extra_body=extra or None)
 
     def _wait(self, attempt: int, retry_after: float | None) -> float:
         delay = float(min(self.max_backoff, self.backoff * (2**attempt)))
@@ -159,26 +205,42 @@ class OpenAIBackend:
         return delay
 
     def complete(self, request: ChatRequest) -> Completion:
-        """Send ``request``; retry transient failures; return the answer.
+        """Send ``request``; retry transient failures; negotiate constrained choice; return
+        the answer (for ``request.choices``: the chosen string when the server constrained
+        it, else the free text for the planner to parse).
 
         :raises BackendUnavailable: every attempt failed with a transient error.
-        :raises BackendError: a non-transient HTTP error (400, 401, 404, ...).
+        :raises BackendError: a non-transient HTTP error (400, 401, 404, a field the server
+            does not take, ...).
         """
         import openai
 
         client = self._get_client()
-        kwargs, extra = self._body(request)
+        methods = self._methods(request)
         errors: list[str] = []
+        refused: list[str] = []
+        index = 0
         start = time.perf_counter()
-        for attempt in range(self.max_retries + 1):
+        while True:
+            method = methods[index]
             retry_after: float | None = None
             try:
-                response = client.chat.completions.create(**kwargs, extra_body=extra or None)
-                text = _answer_text(response, request)
+                response = self._create(client, request, method)
+                text = _answer_text(response, self.endpoint)
             except openai.RateLimitError as exc:
                 errors.append(f"HTTP 429 rate limited: {_short(exc)}")
                 retry_after = _retry_after(exc)
             except openai.APIStatusError as exc:
+                if is_capability_error(exc.status_code, str(exc)):
+                    refused.append(f"{method}: HTTP {exc.status_code}: {_short(exc)}")
+                    if index + 1 < len(methods):
+                        index += 1
+                        continue
+                    raise BackendError(
+                        f"{self.base_url} refused a request field (model {self.model!r}, "
+                        f"endpoint {self.endpoint!r}): " + "; ".join(refused[-2:])
+                        + _refusal_hint(self.choice_method, request)
+                    ) from exc
                 if exc.status_code < 500 and exc.status_code not in (408, 409):
                     raise BackendError(
                         f"{self.base_url} answered HTTP {exc.status_code} for model "
@@ -197,18 +259,33 @@ class OpenAIBackend:
             ) as exc:
                 errors.append(f"malformed reply: {_short(exc)}")
             else:
+                chosen = text
+                extra: dict[str, Any] = {"retries": len(errors), "errors": errors} if errors else {}
+                if request.choices is not None:
+                    found = read_choice(method, text, request.choices)
+                    if found is None and index + 1 < len(methods):
+                        refused.append(f"{method}: answer {text[:80]!r} is none of the choices")
+                        index += 1
+                        continue
+                    chosen = _unwrap_choice(text) if found is None else found
+                    if self.choice_method == "auto":
+                        NEGOTIATED.remember(self.server_key, method)
+                    extra["choice_method"] = method
+                    if refused:
+                        extra["choice_negotiation"] = refused
                 usage = getattr(response, "usage", None)
                 return Completion(
-                    text=text,
+                    text=chosen,
                     prompt_tokens=int(getattr(usage, "prompt_tokens", 0) or 0),
                     completion_tokens=int(getattr(usage, "completion_tokens", 0) or 0),
                     latency_s=time.perf_counter() - start,
                     backend=self.name,
                     model=self.model,
-                    extra={"retries": attempt, "errors": errors} if errors else {},
+                    extra=extra,
                 )
-            if attempt < self.max_retries:
-                time.sleep(self._wait(attempt, retry_after))
+            if len(errors) > self.max_retries:
+                break
+            time.sleep(self._wait(len(errors) - 1, retry_after))
         raise BackendUnavailable(
             f"{self.base_url} (model {self.model!r}) failed {len(errors)} time(s); last errors: "
             + "; ".join(errors[-3:])
@@ -216,22 +293,35 @@ class OpenAIBackend:
         )
 
 
+def _refusal_hint(choice_method: str, request: ChatRequest) -> str:
+    if request.choices is not None and choice_method != "auto":
+        return (
+            f". The server does not take choice_method={choice_method!r}; use "
+            "choice_method=auto to negotiate one it takes"
+        )
+    return ". Remove the field from extra_body, or use a server that takes it"
+
+
 class _MalformedReply(ValueError):
     """The server answered 200 but not with a chat completion we can read."""
 
 
-def _answer_text(response: Any, request: ChatRequest) -> str:
+def _answer_text(response: Any, endpoint: str) -> str:
+    what = "chat completion" if endpoint == "chat" else "text completion"
     if isinstance(response, str) or not hasattr(response, "choices"):
-        raise _MalformedReply(f"not a chat completion: {str(response)[:120]!r}")
+        raise _MalformedReply(f"not a {what}: {str(response)[:120]!r}")
     choices = response.choices
     if not choices:
         raise _MalformedReply("reply has no choices")
-    message = getattr(choices[0], "message", None)
-    content = getattr(message, "content", None)
-    if not isinstance(content, str):
-        raise _MalformedReply("reply's first choice has no message content")
-    if request.choices is not None:
-        return _unwrap_choice(content)
+    if endpoint == "chat":
+        message = getattr(choices[0], "message", None)
+        content = getattr(message, "content", None)
+        if not isinstance(content, str):
+            raise _MalformedReply("reply's first choice has no message content")
+    else:
+        content = getattr(choices[0], "text", None)
+        if not isinstance(content, str):
+            raise _MalformedReply("reply's first choice has no text")
     return content
 
 
