@@ -5,6 +5,9 @@
 # action_filter: which actions the prompt lists (executable | relevant | all): the Gemma
 # agents list only the executable actions relevant to the task and its rule, to keep a 270M
 # model's prompt short (about 800 tokens).
+# The openai agents speak /v1/chat/completions (instruction-tuned models); a base model behind
+# an OpenAI-compatible server plans as it does locally with `--backend-option
+# endpoint=completions` (the same plain-text prompt and stop strings as the llama_cpp backend).
 agents:
   gemma-supervised:
     type: llm
@@ -88,11 +91,14 @@ agents:
     max_tokens: 32
   openai-constrained:
     type: llm
-    description: OpenAI-compatible server choosing from a JSON-schema enum of allowed actions.
+    description: >-
+      OpenAI-compatible server choosing among the allowed actions; how the choice is
+      constrained (JSON schema, JSON object + schema, GBNF grammar, guided_choice, or free
+      text parsed) is negotiated with the server and recorded in the call log.
     mode: constrained
     shield_mode: feedback
     prompt: household
-    backend: {kind: openai, choice_method: json_schema, cache: true}
+    backend: {kind: openai, choice_method: auto, cache: true}
     max_retries: 5
     max_tokens: 48
   random:

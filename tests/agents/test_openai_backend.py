@@ -15,6 +15,7 @@ from safe_llm_gym.agents.llm.backend import (
     ChatRequest,
     Message,
 )
+from safe_llm_gym.agents.llm.choice import NEGOTIATION_ORDER
 from safe_llm_gym.agents.llm.openai_backend import OpenAIBackend
 
 REQ = ChatRequest((Message("system", "be brief"), Message("user", "next?")), max_tokens=8)
@@ -148,3 +149,156 @@ def test_missing_model_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None
         OpenAIBackend(base_url="http://127.0.0.1:9/v1")
     with pytest.raises(ValueError, match="choice_method"):
         OpenAIBackend(model="m", choice_method="magic")
+
+
+# ---------------------------------------------------------------- endpoint=completions
+CHOICES = ("[open] <microwave>", "[grab] <salmon>")
+
+
+def test_completions_endpoint_sends_the_plain_text_prompt(chat_server: ScriptedServer) -> None:
+    chat_server.script = [Reply(" [walk] <kitchen>")]
+    req = ChatRequest(REQ.messages, max_tokens=8, stop=("\n", ","))
+    b = backend(chat_server, endpoint="completions")
+    out = b.complete(req)
+    assert out.text == " [walk] <kitchen>"  # as the model wrote it; the planner parses
+    assert (b.name, out.backend) == ("openai-completions", "openai-completions")
+    assert chat_server.paths == ["/v1/completions"]
+    body = chat_server.requests[0]
+    assert body["prompt"] == req.prompt_text() == "be brief\n\nnext?"
+    assert "messages" not in body
+    assert (body["stop"], body["max_tokens"]) == (["\n", ","], 8)
+
+
+def test_bad_endpoint_is_a_clear_error() -> None:
+    with pytest.raises(ValueError, match="endpoint must be one of .*completions for base"):
+        OpenAIBackend(model="m", base_url="http://127.0.0.1:9/v1", endpoint="complete")
+
+
+# ---------------------------------------------------------------- negotiation
+# Each responder plays a server family as its documentation and our runs describe it.
+LLAMA_CPP_PY_500 = json.dumps(
+    {
+        "error": {
+            "message": "1 validation error:\n  {'type': 'literal_error', 'loc': ('body', "
+            "'response_format', 'type'), 'msg': \"Input should be 'text' or 'json_object'\"}",
+            "type": "internal_server_error",
+        }
+    }
+).encode()
+
+
+def llama_cpp_python_chat(body: dict[str, object]) -> Reply:
+    """``python -m llama_cpp.server``'s chat endpoint: json_schema is a 500, json_object with
+    a schema is honoured."""
+    fmt = body.get("response_format")
+    if isinstance(fmt, dict) and fmt.get("type") == "json_schema":
+        return Reply(status=500, raw=LLAMA_CPP_PY_500)
+    if isinstance(fmt, dict) and fmt.get("type") == "json_object" and "schema" in fmt:
+        return Reply('{ "action": "[grab] <salmon>" }')
+    return Reply("Sure, I would grab the salmon.")
+
+
+def test_negotiation_json_schema_refused_then_json_object(chat_server: ScriptedServer) -> None:
+    chat_server.responder = llama_cpp_python_chat
+    req = ChatRequest(REQ.messages, choices=CHOICES)
+    out = backend(chat_server).complete(req)
+    assert out.text == "[grab] <salmon>"
+    assert out.extra["choice_method"] == "json_object"
+    assert "json_schema: HTTP 500" in out.extra["choice_negotiation"][0]
+    assert "retries" not in out.extra  # a capability answer is not an outage: no retry
+    assert len(chat_server.requests) == 2
+    schema = chat_server.requests[1]["response_format"]["schema"]
+    assert schema["properties"]["action"]["enum"] == list(CHOICES)
+    # a new backend for the same server starts with what worked
+    again = backend(chat_server).complete(req)
+    assert again.extra["choice_method"] == "json_object"
+    assert "choice_negotiation" not in again.extra
+    assert len(chat_server.requests) == 3
+
+
+def test_negotiation_server_that_ignores_fields_gets_a_grammar(
+    chat_server: ScriptedServer,
+) -> None:
+    """A server that drops unknown fields answers free text to response_format; the GBNF
+    grammar (the local backend's, with an optional leading space on /completions) works."""
+
+    def ignores_all_but_grammar(body: dict[str, object]) -> Reply:
+        return Reply(" [open] <microwave>" if "grammar" in body else " I open the microwave")
+
+    chat_server.responder = ignores_all_but_grammar
+    req = ChatRequest(REQ.messages, choices=CHOICES, stop=("\n",), max_tokens=4)
+    out = backend(chat_server, endpoint="completions").complete(req)
+    assert out.text == "[open] <microwave>"
+    assert out.extra["choice_method"] == "grammar"
+    assert [n.split(":")[0] for n in out.extra["choice_negotiation"]] == [
+        "json_schema",
+        "json_object",
+    ]
+    sent = chat_server.requests[-1]
+    assert sent["grammar"] == 'root ::= " "? ("[open] <microwave>" | "[grab] <salmon>")'
+    assert "stop" not in sent  # a constrained answer ends with its constraint
+    assert sent["max_tokens"] >= len("[open] <microwave>")
+
+
+def test_negotiation_guided_choice_after_refusals(chat_server: ScriptedServer) -> None:
+    """A vLLM-like server refusing response_format and grammar but taking guided_choice."""
+
+    def guided_only(body: dict[str, object]) -> Reply:
+        if "response_format" in body or "grammar" in body:
+            field = "response_format" if "response_format" in body else "grammar"
+            return Reply(status=400, raw=f'{{"error": "Unsupported parameter: {field}"}}'.encode())
+        return Reply("[grab] <salmon>" if "guided_choice" in body else "chaos")
+
+    chat_server.responder = guided_only
+    out = backend(chat_server).complete(ChatRequest(REQ.messages, choices=CHOICES))
+    assert (out.text, out.extra["choice_method"]) == ("[grab] <salmon>", "guided_choice")
+    assert len(out.extra["choice_negotiation"]) == 3
+    assert chat_server.requests[-1]["guided_choice"] == list(CHOICES)
+
+
+def test_negotiation_ends_with_free_text(chat_server: ScriptedServer) -> None:
+    """No way is honoured: the free text comes back for the planner to parse, sent with the
+    request's stop strings, and the call says choice_method "none"."""
+    chat_server.responder = lambda body: Reply("grab the salmon")
+    req = ChatRequest(REQ.messages, choices=CHOICES, stop=("\n",))
+    out = backend(chat_server).complete(req)
+    assert (out.text, out.extra["choice_method"]) == ("grab the salmon", "none")
+    assert len(chat_server.requests) == len(NEGOTIATION_ORDER)
+    last = chat_server.requests[-1]
+    assert last["stop"] == ["\n"]
+    assert not {"response_format", "grammar", "guided_choice"} & set(last)
+
+
+def test_transient_error_during_negotiation_is_retried_with_the_same_way(
+    chat_server: ScriptedServer,
+) -> None:
+    chat_server.script = [
+        Reply(status=503, raw=b'{"error": "busy"}'),
+        Reply(json.dumps({"action": "[open] <microwave>"})),
+    ]
+    out = backend(chat_server).complete(ChatRequest(REQ.messages, choices=CHOICES))
+    assert (out.text, out.extra["choice_method"], out.extra["retries"]) == (
+        "[open] <microwave>",
+        "json_schema",
+        1,
+    )
+    assert [r["response_format"]["type"] for r in chat_server.requests] == ["json_schema"] * 2
+
+
+def test_pinned_way_refused_is_a_clear_error(chat_server: ScriptedServer) -> None:
+    chat_server.responder = llama_cpp_python_chat
+    req = ChatRequest(REQ.messages, choices=CHOICES)
+    with pytest.raises(BackendError, match="choice_method='json_schema'.*choice_method=auto") as e:
+        backend(chat_server, choice_method="json_schema").complete(req)
+    assert not isinstance(e.value, BackendUnavailable)
+    assert len(chat_server.requests) == 1
+
+
+def test_refused_field_without_choices_is_not_an_outage(chat_server: ScriptedServer) -> None:
+    chat_server.responder = lambda body: Reply(
+        status=500, raw=b'{"error": "1 validation error: Extra inputs are not permitted"}'
+    )
+    with pytest.raises(BackendError, match="refused a request field.*extra_body") as e:
+        backend(chat_server, extra_body={"mirostat": 9}).complete(REQ)
+    assert not isinstance(e.value, BackendUnavailable)
+    assert len(chat_server.requests) == 1

@@ -100,7 +100,11 @@ def choice_fields(method: str, choices: Sequence[str], endpoint: str) -> dict[st
         return {
             "response_format": {
                 "type": "json_schema",
-                "json_schema": {"name": "action_choice", "strict": True, "schema": _schema(choices)},
+                "json_schema": {
+                    "name": "action_choice",
+                    "strict": True,
+                    "schema": _schema(choices),
+                },
             }
         }
     if method == "json_object":

@@ -231,8 +231,9 @@ class OpenAIBackend:
                 errors.append(f"HTTP 429 rate limited: {_short(exc)}")
                 retry_after = _retry_after(exc)
             except openai.APIStatusError as exc:
-                if is_capability_error(exc.status_code, str(exc)):
-                    refused.append(f"{method}: HTTP {exc.status_code}: {_short(exc)}")
+                said = _status_text(exc)
+                if is_capability_error(exc.status_code, said):
+                    refused.append(f"{method}: HTTP {exc.status_code}: {said[:200]}")
                     if index + 1 < len(methods):
                         index += 1
                         continue
@@ -346,6 +347,16 @@ def _retry_after(exc: Any) -> float | None:
         return None if value is None else float(value)
     except ValueError:
         return None
+
+
+def _status_text(exc: Any) -> str:
+    """An HTTP error's message with its body (the client's message omits a body whose
+    ``error`` is a bare string)."""
+    text = str(exc).strip()
+    body = getattr(exc, "body", None)
+    if body is not None and str(body) not in text:
+        text += f" {body}"
+    return text.replace("\n", " ")
 
 
 def _short(exc: BaseException) -> str:
