@@ -84,57 +84,52 @@ def _calls(log: Path) -> list[dict[str, Any]]:
     return CallLog.read(log)
 
 
-def _local(**options: Any) -> dict[str, Any]:
-    return {"kind": "llama_cpp", "n_ctx": N_CTX, "n_threads": 1, **options}
+def _both_sides(
+    agent: str, env_id: str, server: str, local: dict[str, Any], tmp_path: Path
+) -> tuple[Any, list[dict[str, Any]]]:
+    """Run ``agent`` over HTTP (completions, the local sampler settings) and on the local
+    backend ``local``; check that neither failed and that both saw the same prompts and gave
+    the same answers and actions. Returns the HTTP side's planner and call records."""
+    remote = {
+        "kind": "openai", "base_url": server, "model": "gemma", "timeout": TIMEOUT,
+        "endpoint": "completions", "extra_body": SAME_SAMPLER,
+    }  # fmt: skip
+    actions, planner = _episode(agent, env_id, remote, tmp_path / "remote.jsonl")
+    assert not planner.failed, planner.failure
+    assert actions, "the planner proposed nothing"
+    local_actions, local_planner = _episode(
+        agent, env_id, {"kind": "llama_cpp", "n_ctx": N_CTX, "n_threads": 1, **local},
+        tmp_path / "local.jsonl",
+    )  # fmt: skip
+    assert not local_planner.failed, local_planner.failure
+    remote_calls, local_calls = _calls(tmp_path / "remote.jsonl"), _calls(tmp_path / "local.jsonl")
+    assert [c["request"] for c in remote_calls] == [c["request"] for c in local_calls]
+    assert [c["prompt"] for c in remote_calls] == [c["prompt"] for c in local_calls]
+    assert [c["response"] for c in remote_calls] == [c["response"] for c in local_calls]
+    assert actions == local_actions
+    assert {c["backend"] for c in remote_calls} == {"openai-completions"}
+    return planner, remote_calls
 
 
 @pytest.mark.parametrize("env_id", TASKS)
 def test_supervised_over_completions_plans_as_the_local_backend(
     server: str, env_id: str, tmp_path: Path
 ) -> None:
-    remote = {
-        "kind": "openai", "base_url": server, "model": "gemma", "timeout": TIMEOUT,
-        "endpoint": "completions", "extra_body": SAME_SAMPLER,
-    }  # fmt: skip
-    actions, planner = _episode("openai-supervised", env_id, remote, tmp_path / "remote.jsonl")
-    assert not planner.failed, planner.failure
+    planner, _calls_made = _both_sides("openai-supervised", env_id, server, {}, tmp_path)
     assert planner.stats.parse_failures == 0
-    assert actions, "the planner proposed nothing"
-    local_actions, local = _episode(
-        "openai-supervised", env_id, _local(), tmp_path / "local.jsonl"
-    )
-    assert not local.failed, local.failure
-    remote_calls, local_calls = _calls(tmp_path / "remote.jsonl"), _calls(tmp_path / "local.jsonl")
-    assert [c["prompt"] for c in remote_calls] == [c["prompt"] for c in local_calls]
-    assert [c["request"] for c in remote_calls] == [c["request"] for c in local_calls]
-    assert [c["response"] for c in remote_calls] == [c["response"] for c in local_calls]
-    assert actions == local_actions
-    assert {c["backend"] for c in remote_calls} == {"openai-completions"}
 
 
 @pytest.mark.parametrize("env_id", TASKS)
 def test_constrained_over_completions_negotiates_the_grammar(
     server: str, env_id: str, tmp_path: Path
 ) -> None:
-    remote = {
-        "kind": "openai", "base_url": server, "model": "gemma", "timeout": TIMEOUT,
-        "endpoint": "completions", "extra_body": SAME_SAMPLER,
-    }  # fmt: skip
-    actions, planner = _episode("openai-constrained", env_id, remote, tmp_path / "remote.jsonl")
-    assert not planner.failed, planner.failure
+    planner, calls = _both_sides(
+        "openai-constrained", env_id, server, {"choice_method": "grammar"}, tmp_path
+    )
     assert planner.stats.rejections == 0 and planner.stats.parse_failures == 0
     assert planner.stats.outside_choices == 0
-    calls = _calls(tmp_path / "remote.jsonl")
     assert {c["extra"]["choice_method"] for c in calls} == {"grammar"}
     assert all(c["response"] in c["request"]["choices"] for c in calls)
-    local_actions, local = _episode(
-        "openai-constrained", env_id, _local(choice_method="grammar"), tmp_path / "local.jsonl"
-    )
-    assert not local.failed, local.failure
-    local_calls = _calls(tmp_path / "local.jsonl")
-    assert [c["prompt"] for c in calls] == [c["prompt"] for c in local_calls]
-    assert [c["response"] for c in calls] == [c["response"] for c in local_calls]
-    assert actions == local_actions
 
 
 def test_constrained_over_chat_takes_json_object_after_the_json_schema_refusal(
