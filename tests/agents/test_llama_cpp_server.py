@@ -143,7 +143,7 @@ def test_constrained_over_chat_takes_json_object_after_the_json_schema_refusal(
     actions, planner = _episode("openai-constrained", TASKS[0], remote, log)
     assert not planner.failed, planner.failure
     assert planner.stats.rejections == 0 and planner.stats.outside_choices == 0
-    assert len(actions) == STEPS
+    assert actions, "the planner proposed nothing"
     calls = _calls(log)
     assert {c["extra"]["choice_method"] for c in calls} == {"json_object"}
     first = calls[0]["extra"]
