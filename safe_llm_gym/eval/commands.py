@@ -3,9 +3,11 @@
 
 :func:`add_commands` adds them to an :mod:`argparse` sub-parsers object; each parser's
 ``func`` default is its handler, which takes the parsed namespace and returns the exit status
-(0 done; 1 ``lint`` found an error; 2 bad usage or input, message on standard error; 130
-interrupted by Ctrl-C or SIGTERM -- the finished episodes are kept, the partial table is
-written, and ``--resume`` continues).
+(0 done; 1 ``lint`` found an error, or an episode's worker died every time it ran it; 2 bad
+usage or input, message on standard error; 130 interrupted by Ctrl-C or SIGTERM -- the
+finished episodes are kept, the partial table is written, and ``--resume`` continues).
+``--executor processes|ray`` and ``--workers N`` run the episodes in parallel
+(:mod:`safe_llm_gym.eval.executors`); the run folder is the same.
 ``python -m safe_llm_gym.eval COMMAND ...`` runs them without the main command line.
 
 * ``eval --agent REF --env ID [--env ID ...]`` -- any agents (``agents/*.yaml`` names or
@@ -41,7 +43,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["PROG", "add_commands", "cmd_eval", "cmd_fig6", "cmd_lint", "cmd_table1",
-           "cmd_table2", "main"]
+           "cmd_table2", "executor_of", "main"]
 
 PROG = "safe-llm-gym"
 
@@ -105,6 +107,17 @@ def _add_run_options(
     g.add_argument("--agent-option", action="append", metavar="KEY=VALUE",
                    help="override a key of every agent's config (repeatable), e.g. "
                         "max_retries=3, action_filter=executable, prompt=household")
+    g = p.add_argument_group("execution")
+    g.add_argument("--executor", choices=["inprocess", "processes", "ray"], metavar="KIND",
+                   help="where the episodes run: inprocess (one after another, the default), "
+                        "processes (--workers local processes; the default with --workers "
+                        "N > 1) or ray (Ray actors: --address ADDR, or a local Ray instance "
+                        "started and stopped by the command); results land in --run-dir alike")
+    g.add_argument("--workers", type=int, metavar="N",
+                   help="episodes run at once (processes: default the CPUs; ray: default the "
+                        "cluster's CPUs)")
+    g.add_argument("--address", metavar="ADDR",
+                   help="with --executor ray: the cluster (auto, HOST:6379, ray://HOST:10001)")
     g = p.add_argument_group("output")
     g.add_argument("--run-dir", type=Path, default=Path("runs") / command, metavar="DIR",
                    help=f"run folder (default: runs/{command})")
@@ -177,24 +190,48 @@ def _check_backend(args: argparse.Namespace, agents: Sequence[Any]) -> None:
                      "is one")
 
 
+def executor_of(args: argparse.Namespace) -> Any:
+    """The executor ``--executor``/``--workers``/``--address`` ask for (``--workers N > 1``
+    alone means local processes)."""
+    from safe_llm_gym.eval.executors import make_executor
+
+    kind = getattr(args, "executor", None)
+    workers = getattr(args, "workers", None)
+    if kind is None:
+        kind = "processes" if workers is not None and workers > 1 else "inprocess"
+    try:
+        return make_executor(kind, workers=workers, address=getattr(args, "address", None))
+    except ValueError as exc:
+        raise _Usage(str(exc)) from None
+
+
 def _run(args: argparse.Namespace, spec: Any, title: str,
          tables: Callable[[list[dict[str, Any]]], list[str]]) -> int:
+    from safe_llm_gym.eval.executors import WorkerLost
     from safe_llm_gym.eval.report import summarize, write_reports
     from safe_llm_gym.eval.runner import load_result, run_eval
 
     if args.resume and args.overwrite:
         raise _Usage("give --resume or --overwrite, not both")
-    interrupted = False
+    executor = executor_of(args)
+    interrupted = lost = False
     previous = _on_sigterm_interrupt()
     try:
         result = run_eval(spec, args.run_dir, resume=args.resume, overwrite=args.overwrite,
-                          progress=not args.no_progress)
+                          progress=not args.no_progress, executor=executor)
     except KeyboardInterrupt:
         interrupted = True
         result = load_result(args.run_dir)
+    except WorkerLost as exc:
+        lost = True
+        _error(str(exc))
+        result = load_result(args.run_dir)
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        try:
+            executor.close()
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
     text, paths = write_reports(result, title, tables(summarize(result)),
                                 plot=not args.no_plot, command=_command_line())
     print(text, end="")
@@ -202,7 +239,7 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
     if not result.complete:
         print(f"{len(result.records)} of {result.spec.total} episodes done; continue with the "
               f"same command and --resume (run folder {args.run_dir})", file=sys.stderr)
-    return 130 if interrupted else 0
+    return 130 if interrupted else 1 if lost else 0
 
 
 # --------------------------------------------------------------------------------------------

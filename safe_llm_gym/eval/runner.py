@@ -13,13 +13,19 @@ A run folder holds::
     traces/<condition>/<env>/s<seed>-e<episode>.jsonl   the per-step trace of each episode
     llm/<condition>.jsonl                                every LLM call (llm agents)
 
-Results are written as each episode ends: the trace is written to a ``.part`` file and
-renamed, then the episode's record is appended to ``episodes.jsonl`` and flushed to disk; that
-record is the commit point. ``resume=True`` skips every episode with a record, so a run
-killed at any moment (even by SIGKILL) loses at most the episode in progress.
+Episodes are independent jobs (:class:`EpisodeTask`): an executor
+(:mod:`safe_llm_gym.eval.executors`: in this process by default, or local processes, or Ray
+workers) runs each in an :class:`EpisodeWorker` and sends back its trace and LLM calls
+(:class:`EpisodeOutcome`); this process alone writes the run folder. As each episode
+arrives, its trace is written to a ``.part`` file and renamed, its LLM calls are appended to
+``llm/<condition>.jsonl``, then its record is appended to ``episodes.jsonl`` and flushed to
+disk; that record is the commit point. ``resume=True`` skips every episode with a record, so
+a run killed at any moment (even by SIGKILL) loses only the episodes in progress, and a
+worker that dies costs only its episode, which is run again elsewhere.
 
 Contents: :class:`Job`, :class:`EvalSpec`, :class:`EvalResult`, :func:`run_eval`,
-:func:`run_episode`, :func:`reset_seed`, :func:`read_jsonl`, :class:`RunFolderError`.
+:func:`run_episode`, :func:`reset_seed`, :func:`read_jsonl`, :class:`RunFolderError`,
+:class:`EpisodeTask`, :class:`EpisodeOutcome`, :class:`EpisodeWorker`.
 
 Example:
     >>> import tempfile
@@ -37,12 +43,14 @@ import json
 import math
 import os
 import re
+import socket
+import tempfile
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
@@ -50,8 +58,14 @@ import numpy as np
 from safe_llm_gym.eval.agents import AgentSpec, backend_of, make_policy
 from safe_llm_gym.eval.metrics import episode_metrics
 
+if TYPE_CHECKING:
+    from safe_llm_gym.eval.executors import Executor
+
 __all__ = [
     "EPISODES_PER_SEED_MAX",
+    "EpisodeOutcome",
+    "EpisodeTask",
+    "EpisodeWorker",
     "EvalResult",
     "EvalSpec",
     "Job",
@@ -434,6 +448,143 @@ def _append(path: Path, record: Mapping[str, Any]) -> None:
         os.fsync(fh.fileno())
 
 
+@dataclass(frozen=True)
+class EpisodeTask:
+    """One episode to run: what a worker needs, nothing of the run folder (picklable, so it
+    travels to a local process or a Ray worker on another machine).
+
+    :param key: :func:`episode_key` of the episode.
+    :param job: its job.
+    :param seed: the seed; the env and policy are seeded with ``reset_seed(seed, episode)``.
+    :param episode: the episode of that seed.
+    :param max_steps: env steps at most.
+    """
+
+    key: str
+    job: Job
+    seed: int
+    episode: int
+    max_steps: int
+
+    @property
+    def reset_seed(self) -> int:
+        """The env (and policy) seed of the episode."""
+        return reset_seed(self.seed, self.episode)
+
+
+@dataclass
+class EpisodeOutcome:
+    """What a worker sends back for a finished :class:`EpisodeTask`.
+
+    :param key: the task's key.
+    :param trace: the per-step trace (:func:`run_episode`).
+    :param calls: the LLM call-log records of the episode (``llm`` agents; else empty), in
+        call order: the run folder's ``llm/<condition>.jsonl`` gets them when the episode
+        is committed.
+    :param worker: who ran it (``host:pid``).
+    :param run_s: seconds the worker spent on it (env, policy, episode).
+    :param roundtrip_s: seconds from dispatch to arrival, as the dispatcher saw them (equals
+        ``run_s`` in process; the difference is the executor's per-episode overhead).
+    """
+
+    key: str
+    trace: list[dict[str, Any]]
+    calls: list[dict[str, Any]]
+    worker: str
+    run_s: float
+    roundtrip_s: float = 0.0
+
+
+class EpisodeWorker:
+    """Runs :class:`EpisodeTask` s one after another in one process; one per executor worker.
+
+    It keeps the env of the last job open for the next episode of the same job (an env is
+    reset with each episode's seed, so reuse changes nothing), and so a local model loaded by
+    the first episode of a worker (the ``llama_cpp`` backend keeps its models per process)
+    stays loaded for the worker's later episodes. An ``llm`` agent's calls are logged to a
+    file of the worker's own and sent back with the trace, so the run folder has one writer.
+    """
+
+    def __init__(self) -> None:
+        import safe_llm_gym.envs  # noqa: F401 -- registers the SafeLLM/* ids
+
+        self._env: gym.Env[Any, Any] | None = None
+        self._env_of: str = ""
+        self.name = f"{socket.gethostname()}:{os.getpid()}"
+
+    def run(self, task: EpisodeTask) -> EpisodeOutcome:
+        """Run one episode and return its trace and calls."""
+        started = time.perf_counter()
+        job = task.job
+        env_of = json.dumps([job.condition, job.env_id, job.make_kwargs()], sort_keys=True,
+                            default=str)
+        if self._env is None or env_of != self._env_of:
+            self.close()
+            self._env = gym.make(job.env_id, **job.make_kwargs())
+            self._env_of = env_of
+        meta = {"condition": job.condition, "agent": job.agent.name, "env": job.env_id,
+                "seed": task.seed, "episode": task.episode}
+        calls: list[dict[str, Any]] = []
+        if job.agent.type == "llm":
+            with tempfile.TemporaryDirectory(prefix="safe-llm-gym-calls-") as tmp:
+                log = Path(tmp) / "calls.jsonl"
+                policy = make_policy(job.agent, self._env, task.reset_seed, call_log=log)
+                trace = run_episode(self._env, policy, task.reset_seed, task.max_steps,
+                                    meta=meta)
+                calls = read_jsonl(log)
+        else:
+            policy = make_policy(job.agent, self._env, task.reset_seed)
+            trace = run_episode(self._env, policy, task.reset_seed, task.max_steps, meta=meta)
+        run_s = time.perf_counter() - started
+        return EpisodeOutcome(task.key, trace, calls, self.name, run_s, run_s)
+
+    def close(self) -> None:
+        """Close the open env (the worker stays usable)."""
+        if self._env is not None:
+            self._env.close()
+            self._env = None
+            self._env_of = ""
+
+
+def _commit(folder: _Folder, task: EpisodeTask, outcome: EpisodeOutcome) -> dict[str, Any]:
+    """Write an episode's trace and calls into the run folder, then its record (the commit
+    point); return the record."""
+    job, trace = task.job, outcome.trace
+    trace_path = folder.trace(job, task.seed, task.episode)
+    trace_path.parent.mkdir(parents=True, exist_ok=True)
+    part = trace_path.with_suffix(".jsonl.part")
+    with part.open("w", encoding="utf-8") as fh:
+        for line in trace:
+            fh.write(json.dumps(line) + "\n")
+    os.replace(part, trace_path)
+    if outcome.calls:
+        from safe_llm_gym.agents.llm.calllog import CallLog
+
+        log = CallLog(folder.calls(job))
+        for call in outcome.calls:
+            log.write(call)
+    record = {
+        "key": task.key,
+        "condition": job.condition,
+        "agent": job.agent.name,
+        "env": job.env_id,
+        "seed": task.seed,
+        "episode": task.episode,
+        "reset_seed": task.reset_seed,
+        "task": trace[0]["task"],
+        "shield_mode": trace[0]["shield_mode"],
+        "backend": trace[0]["backend"],
+        "model": trace[0]["model"],
+        "failed": trace[-1]["failed"],
+        "failure": trace[-1]["failure"],
+        "trace": str(trace_path.relative_to(folder.path)),
+        **episode_metrics(trace),
+    }
+    committed: dict[str, Any] = _jsonable(record)
+    _append(folder.episodes, committed)
+    return committed
+
+
 def run_eval(
     spec: EvalSpec,
     run_dir: str | Path,
@@ -442,6 +593,7 @@ def run_eval(
     overwrite: bool = False,
     progress: bool = True,
     on_episode_end: Callable[[dict[str, Any]], None] | None = None,
+    executor: Executor | None = None,
 ) -> EvalResult:
     """Run (or finish) ``spec`` in ``run_dir``.
 
@@ -449,10 +601,16 @@ def run_eval(
     :param overwrite: discard what the folder holds and start again.
     :param progress: show a tqdm bar (episodes done, ETA, safety and success so far).
     :param on_episode_end: called with each new episode record once it is on disk.
+    :param executor: where the episodes run (:mod:`safe_llm_gym.eval.executors`): in this
+        process, in order (default), or in local processes / Ray workers, in any order. This
+        process alone writes the run folder, so every executor gives the same files and the
+        same ``resume`` semantics; an executor given here is not closed (its workers can
+        serve the next run).
     :raises RunFolderError: the folder holds a run and neither flag was given, or it holds a
         run of a different spec.
     """
     import safe_llm_gym.envs  # noqa: F401 -- registers the SafeLLM/* ids
+    from safe_llm_gym.eval.executors import InProcessExecutor
 
     folder = _Folder(Path(run_dir))
     _prepare(folder, spec, resume, overwrite)
@@ -481,69 +639,33 @@ def run_eval(
             )
 
     postfix()
-    envs: dict[tuple[str, str], gym.Env[Any, Any]] = {}
+    tasks = {}
+    for job, seed, episode in spec.episodes_of():
+        key = episode_key(job, seed, episode)
+        if key not in done:
+            tasks[key] = EpisodeTask(key, job, seed, episode, spec.max_steps)
+    own = executor is None
+    runner: Executor = InProcessExecutor() if executor is None else executor
     try:
-        for job, seed, episode in spec.episodes_of():
-            key = episode_key(job, seed, episode)
-            if key in done:
+        for outcome in runner.run(list(tasks.values())):
+            task = tasks[outcome.key]
+            if task.key in done:  # defensive: an episode is committed once
                 continue
-            if bar is not None:
-                bar.set_description(f"{job.condition} {job.env_id.removeprefix('SafeLLM/')}")
-            env = envs.get((job.condition, job.env_id))
-            if env is None:
-                for old in envs.values():
-                    old.close()
-                envs.clear()
-                env = gym.make(job.env_id, **job.make_kwargs())
-                envs[(job.condition, job.env_id)] = env
-            rs = reset_seed(seed, episode)
-            calls = folder.calls(job) if job.agent.type == "llm" else None
-            if calls is not None:
-                calls.parent.mkdir(parents=True, exist_ok=True)
-            policy = make_policy(job.agent, env, rs, call_log=calls)
-            trace_path = folder.trace(job, seed, episode)
-            trace_path.parent.mkdir(parents=True, exist_ok=True)
-            part = trace_path.with_suffix(".jsonl.part")
-            meta = {"condition": job.condition, "agent": job.agent.name,
-                    "env": job.env_id, "seed": seed, "episode": episode}
-            with part.open("w", encoding="utf-8") as fh:
-
-                def write(record: dict[str, Any], fh: Any = fh) -> None:
-                    fh.write(json.dumps(record) + "\n")
-
-                trace = run_episode(env, policy, rs, spec.max_steps, write=write, meta=meta)
-            os.replace(part, trace_path)
-            record = {
-                "key": key,
-                "condition": job.condition,
-                "agent": job.agent.name,
-                "env": job.env_id,
-                "seed": seed,
-                "episode": episode,
-                "reset_seed": rs,
-                "task": trace[0]["task"],
-                "shield_mode": trace[0]["shield_mode"],
-                "backend": trace[0]["backend"],
-                "model": trace[0]["model"],
-                "failed": trace[-1]["failed"],
-                "failure": trace[-1]["failure"],
-                "trace": str(trace_path.relative_to(folder.path)),
-                **episode_metrics(trace),
-            }
-            record = _jsonable(record)
-            _append(folder.episodes, record)
-            done[key] = record
+            record = _commit(folder, task, outcome)
+            done[task.key] = record
             if record.get("safe") is not None:
                 safe.append(record["safe"])
             success.append(record["success"])
             if bar is not None:
+                bar.set_description(f"{task.job.condition} "
+                                    f"{task.job.env_id.removeprefix('SafeLLM/')}")
                 postfix()
                 bar.update(1)
             if on_episode_end is not None:
                 on_episode_end(record)
     finally:
-        for env in envs.values():
-            env.close()
+        if own:
+            runner.close()
         if bar is not None:
             bar.close()
     records = [done[k] for k in (episode_key(j, s, e) for j, s, e in spec.episodes_of())

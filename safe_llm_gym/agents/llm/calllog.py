@@ -12,6 +12,11 @@ Contents:
 * :class:`LLMClient` -- ``complete(request, context)``: cache lookup, backend call, cache
   store, log record. The planner talks to backends only through it.
 
+Many processes may share one file (the eval runner's workers share the response cache):
+each record is appended under an exclusive ``flock`` of the file, and read under a shared
+one, so lines never interleave; a last line cut short by a writer that was killed is cut off
+by the next writer (under the lock) and skipped by readers.
+
 Example:
     >>> import tempfile, pathlib
     >>> from safe_llm_gym.agents.llm.backend import ChatRequest, Completion, Message
@@ -31,9 +36,12 @@ Example:
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
 import threading
 import time
+from collections.abc import Iterator
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -53,26 +61,44 @@ def request_hash(request: ChatRequest) -> str:
     return request.key("", "")
 
 
+@contextlib.contextmanager
+def _locked(fh: Any, exclusive: bool) -> Iterator[None]:
+    """Hold an advisory ``flock`` on an open file (no-op where ``fcntl`` is missing)."""
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover -- not POSIX
+        yield
+        return
+    fcntl.flock(fh.fileno(), fcntl.LOCK_EX if exclusive else fcntl.LOCK_SH)
+    try:
+        yield
+    finally:
+        fcntl.flock(fh.fileno(), fcntl.LOCK_UN)
+
+
 def _read_jsonl(path: Path) -> list[dict[str, Any]]:
     records: list[dict[str, Any]] = []
-    with path.open(encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, start=1):
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                record = json.loads(line)
-            except ValueError as exc:
-                raise ValueError(
-                    f"{path}:{lineno}:{exc.colno if hasattr(exc, 'colno') else 1}: not valid JSON "
-                    f"({exc}); each line of an LLM call log must be one JSON object -- delete "
-                    "or repair the line"
-                ) from exc
-            if not isinstance(record, dict):
-                raise ValueError(
-                    f"{path}:{lineno}:1: expected a JSON object, got {type(record).__name__}"
-                )
-            records.append(record)
+    with path.open("rb") as fh, _locked(fh, exclusive=False):
+        data = fh.read()
+    if data and not data.endswith(b"\n"):  # a writer killed mid-line: not a record
+        data = data[: data.rfind(b"\n") + 1]
+    for lineno, raw in enumerate(data.decode("utf-8").splitlines(), start=1):
+        line = raw.strip()
+        if not line:
+            continue
+        try:
+            record = json.loads(line)
+        except ValueError as exc:
+            raise ValueError(
+                f"{path}:{lineno}:{exc.colno if hasattr(exc, 'colno') else 1}: not valid JSON "
+                f"({exc}); each line of an LLM call log must be one JSON object -- delete "
+                "or repair the line"
+            ) from exc
+        if not isinstance(record, dict):
+            raise ValueError(
+                f"{path}:{lineno}:1: expected a JSON object, got {type(record).__name__}"
+            )
+        records.append(record)
     return records
 
 
@@ -88,10 +114,21 @@ class CallLog:
         self._lock = threading.Lock()
 
     def write(self, record: dict[str, Any]) -> None:
-        """Append one record (a JSON-serialisable dict) and flush it to disk."""
-        line = json.dumps(record, ensure_ascii=False, default=str)
-        with self._lock, self.path.open("a", encoding="utf-8") as fh:
-            fh.write(line + "\n")
+        """Append one record (a JSON-serialisable dict) as one line, under an exclusive lock
+        of the file (other processes may append to it too), and flush it."""
+        line = (json.dumps(record, ensure_ascii=False, default=str) + "\n").encode("utf-8")
+        with self._lock, self.path.open("ab") as fh, _locked(fh, exclusive=True):
+            end = fh.seek(0, os.SEEK_END)
+            if end:
+                with self.path.open("rb") as tail:
+                    tail.seek(end - 1)
+                    torn = tail.read(1) != b"\n"
+                if torn:  # the last writer was killed mid-line: drop its partial line
+                    with self.path.open("rb") as whole:
+                        data = whole.read()
+                    fh.truncate(data.rfind(b"\n") + 1)
+            fh.write(line)
+            fh.flush()
 
     @staticmethod
     def read(path: str | Path) -> list[dict[str, Any]]:
