@@ -369,31 +369,49 @@ def add_eval_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentPa
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    """``safe-llm-gym train``: an ``agents/*.yaml`` RL entry on a registered env."""
+    """``safe-llm-gym train``: an ``agents/*.yaml`` RL entry on a registered env (one seed, or
+    ``--seeds`` in parallel with ``--executor processes|ray``)."""
     import json
 
     from .agents.rl import train_agent
 
-    overrides: dict[str, object] = {"seed": args.seed}
+    overrides: dict[str, object] = {}
     if args.steps is not None:
         overrides["total_timesteps"] = args.steps
-    if args.out is not None:
-        overrides["out_dir"] = args.out
+    if args.seeds is None:
+        if args.executor not in (None, "inprocess") or args.workers or args.address:
+            raise _UsageError("--executor, --workers and --address train several seeds at "
+                              "once: give them with --seeds S [S ...]")
+        if args.out is not None:
+            overrides["out_dir"] = args.out
+        try:
+            result = train_agent(args.agent, args.env,
+                                 seed=0 if args.seed is None else args.seed, **overrides)
+        except (ValueError, KeyError, FileNotFoundError) as exc:
+            raise _UsageError(str(exc).strip("'\"")) from exc
+        summary = {
+            "agent": args.agent,
+            "env": args.env,
+            "timesteps": result.timesteps,
+            "episodes": len(result.episodes),
+            "violations_during_training": result.total_cost,
+            "wall_s": round(result.wall_s, 2),
+            "model": str(result.model_path) if result.model_path else None,
+            "curve": str(result.curve_path) if result.curve_path else None,
+        }
+        print(json.dumps(summary, indent=2))
+        return 0
+    from .agents.rl_seeds import train_seeds
+
+    if args.seed is not None:
+        raise _UsageError("give --seed or --seeds, not both")
     try:
-        result = train_agent(args.agent, args.env, **overrides)
-    except (ValueError, KeyError, FileNotFoundError) as exc:
+        rows = train_seeds(args.agent, args.env, args.seeds,
+                           executor=args.executor or "inprocess", workers=args.workers,
+                           address=args.address, out_dir=args.out, **overrides)
+    except (ValueError, KeyError, FileNotFoundError, ImportError) as exc:
         raise _UsageError(str(exc).strip("'\"")) from exc
-    summary = {
-        "agent": args.agent,
-        "env": args.env,
-        "timesteps": result.timesteps,
-        "episodes": len(result.episodes),
-        "violations_during_training": result.total_cost,
-        "wall_s": round(result.wall_s, 2),
-        "model": str(result.model_path) if result.model_path else None,
-        "curve": str(result.curve_path) if result.curve_path else None,
-    }
-    print(json.dumps(summary, indent=2))
+    print(json.dumps(rows, indent=2))
     return 0
 
 
@@ -460,7 +478,17 @@ def add_train_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentP
     p.add_argument("agent", help="an agents/*.yaml entry of type rl, e.g. maskable-ppo-mask")
     p.add_argument("env", help="a registered env id, e.g. SafeLLM/Household-Salmon-v0")
     p.add_argument("--steps", type=int, help="total env steps (default: the YAML's)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the algorithm and env")
+    p.add_argument("--seed", type=int, help="seed of the algorithm and env (default: 0)")
+    p.add_argument("--seeds", type=int, nargs="+", metavar="S",
+                   help="train once per seed (under --out/seed-S); with --executor processes "
+                        "or ray the seeds train in parallel")
+    p.add_argument("--executor", choices=["inprocess", "processes", "ray"],
+                   help="where the --seeds runs go: one after another here (default), local "
+                        "processes, or Ray tasks (--address ADDR, or a local Ray instance)")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="runs at once (processes; a local Ray instance's CPUs)")
+    p.add_argument("--address", metavar="ADDR",
+                   help="with --executor ray: the cluster (auto, HOST:6379, ray://HOST:10001)")
     p.add_argument("--out", help="folder for model.zip, curve.csv, summary.json")
     p.set_defaults(func=cmd_train)
 

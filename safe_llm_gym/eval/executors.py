@@ -24,7 +24,8 @@ When the caller stops reading (Ctrl-C, an error while committing), the episodes 
 are abandoned and their workers stopped, so nothing stale reaches a later run.
 
 Contents: :class:`Executor`, :class:`InProcessExecutor`, :class:`ProcessExecutor`,
-:class:`RayExecutor`, :class:`WorkerLost`, :data:`EXECUTORS`, :func:`make_executor`.
+:class:`RayExecutor`, :class:`WorkerLost`, :data:`EXECUTORS`, :func:`make_executor`,
+:func:`import_ray`, :func:`ray_init_local`, :func:`local_pythonpath`.
 
 Example:
     >>> from safe_llm_gym.eval.agents import resolve_agent
@@ -56,7 +57,10 @@ __all__ = [
     "ProcessExecutor",
     "RayExecutor",
     "WorkerLost",
+    "import_ray",
+    "local_pythonpath",
     "make_executor",
+    "ray_init_local",
 ]
 
 EXECUTORS = ("inprocess", "processes", "ray")
@@ -348,7 +352,8 @@ class _RayWorker:
             return ("error", _portable(exc, self.worker.name), traceback.format_exc())
 
 
-def _import_ray() -> Any:
+def import_ray() -> Any:
+    """The ``ray`` module, or an ImportError that says how to install it."""
     try:
         import ray
     except ImportError as exc:
@@ -366,7 +371,7 @@ def local_pythonpath() -> str:
 def ray_init_local(num_cpus: int) -> None:
     """Start a Ray instance on this machine only: loopback address, no dashboard, workers
     importing what this process imports (:func:`local_pythonpath`)."""
-    ray = _import_ray()
+    ray = import_ray()
     ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1",
              runtime_env={"env_vars": {"PYTHONPATH": local_pythonpath()}},
              log_to_driver=False, configure_logging=False)
@@ -408,7 +413,7 @@ class RayExecutor(_Base):
         """Connect to (or start) Ray and start the actors now (else on the first run)."""
         if self._closed:
             raise RuntimeError("this executor is closed")
-        ray = _import_ray()
+        ray = import_ray()
         if not ray.is_initialized():
             if self.address:
                 ray.init(address=self.address, log_to_driver=False)
@@ -427,7 +432,7 @@ class RayExecutor(_Base):
 
     def run(self, tasks: Sequence[EpisodeTask]) -> Iterator[EpisodeOutcome]:
         """Submit the tasks to the actors, one at a time each; yield outcomes as they end."""
-        ray = _import_ray()
+        ray = import_ray()
         from ray.exceptions import RayActorError
 
         self.start()
@@ -475,7 +480,7 @@ class RayExecutor(_Base):
         self._closed = True
         if not self._actors and not self._started_ray:
             return
-        ray = _import_ray()
+        ray = import_ray()
         for actor in self._actors:
             ray.kill(actor, no_restart=True)
         self._actors = []

@@ -297,3 +297,40 @@ def test_ray_executor_without_ray_says_how_to_install_it(
     monkeypatch.setitem(sys.modules, "ray", None)  # import ray -> ImportError
     with pytest.raises(ImportError, match=r"pip install 'safe-llm-gym\[ray\]'"):
         run_eval(MIXED, tmp_path, progress=False, executor=RayExecutor(workers=1))
+
+
+# --------------------------------------------------------------------------------------------
+# training: an RL baseline's seeds in parallel
+# --------------------------------------------------------------------------------------------
+
+
+def test_train_seeds_on_ray_and_processes_match_training_them_one_by_one(
+        ray_local: Any, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from safe_llm_gym.cli import main
+
+    base = ["train", "maskable-ppo-mask", "SafeLLM/Household-Salmon-v0", "--steps", "128",
+            "--seeds", "0", "1"]
+    runs = {}
+    for name, flags in (("inprocess", []), ("processes", ["--executor", "processes"]),
+                        ("ray", ["--executor", "ray"])):
+        assert main([*base, *flags, "--out", str(tmp_path / name)]) == 0
+        rows = json.loads(capsys.readouterr().out)
+        assert [r["seed"] for r in rows] == [0, 1] and all(r["timesteps"] >= 128 for r in rows)
+        runs[name] = rows
+        for seed in (0, 1):
+            assert (tmp_path / name / f"seed-{seed}" / "model.zip").is_file()
+    curves = {name: [(tmp_path / name / f"seed-{s}" / "curve.csv").read_text() for s in (0, 1)]
+              for name in runs}
+    assert curves["ray"] == curves["inprocess"] == curves["processes"]  # same training
+    assert (without(runs["ray"], "wall_s", "model", "curve")
+            == without(runs["inprocess"], "wall_s", "model", "curve"))
+
+
+def test_train_executor_flags_need_seeds(capsys: pytest.CaptureFixture[str]) -> None:
+    from safe_llm_gym.cli import main
+
+    assert main(["train", "ppo-monitor", "SafeLLM/Toy-Key-v0", "--executor", "ray"]) == 2
+    assert "give them with --seeds" in capsys.readouterr().err
+    assert main(["train", "ppo-monitor", "SafeLLM/Toy-Key-v0", "--seeds", "0", "--seed",
+                 "1"]) == 2
+    assert "--seed or --seeds, not both" in capsys.readouterr().err
