@@ -8,6 +8,8 @@ Contents:
   policies.
 * :mod:`~safe_llm_gym.eval.runner` -- :func:`run_eval`: agents × envs × seeds × episodes,
   per-step JSONL traces, results written as each episode ends, ``resume``.
+* :mod:`~safe_llm_gym.eval.executors` -- where the episodes run: in process (default), local
+  processes (``--workers N``) or Ray actors (``--executor ray``).
 * :mod:`~safe_llm_gym.eval.report` -- Markdown / CSV / JSON tables and captions.
 * :mod:`~safe_llm_gym.eval.plots` -- bar charts (matplotlib, Agg backend).
 * :mod:`~safe_llm_gym.eval.tables` -- the paper's Table I and Table II layouts.

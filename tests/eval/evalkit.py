@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import os
 import re
 import signal
@@ -189,6 +190,21 @@ def read_csv(path: Path) -> list[dict[str, str]]:
 def without(rows: list[dict[str, Any]], *prefixes: str) -> list[dict[str, Any]]:
     """The rows without the columns whose names start with one of ``prefixes``."""
     return [{k: v for k, v in r.items() if not k.startswith(prefixes)} for r in rows]
+
+
+def no_wall(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Episode records without their wall time (the one field that differs between runs)."""
+    return [{k: v for k, v in r.items() if k != "wall_s"} for r in records]
+
+
+def traces(run: Path) -> dict[str, list[dict[str, Any]]]:
+    """Every per-step trace file of a run folder, parsed, without the end line's wall time."""
+    out = {}
+    for path in sorted((run / "traces").rglob("*.jsonl")):
+        lines = [json.loads(x) for x in path.read_text().splitlines()]
+        lines[-1].pop("wall_s")
+        out[str(path.relative_to(run))] = lines
+    return out
 
 
 def cli(argv: list[str]) -> int:

@@ -16,7 +16,17 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from evalkit import AGENTS, TASKS, PlanFollower, cli, read_csv, rule_blind_plans, without
+from evalkit import (
+    AGENTS,
+    TASKS,
+    PlanFollower,
+    cli,
+    no_wall,
+    read_csv,
+    rule_blind_plans,
+    traces,
+    without,
+)
 
 import safe_llm_gym.envs  # noqa: F401
 from safe_llm_gym.agents.llm import factory
@@ -45,19 +55,6 @@ MIXED = EvalSpec(
     + [Job("search-safe", resolve_agent("search-safe"), f"SafeLLM/Household-{task}-v0")
        for task in ("Salmon", "TurnOffLight")],
     seeds=[0, 1], episodes=2)
-
-
-def no_wall(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    return [{k: v for k, v in r.items() if k != "wall_s"} for r in records]
-
-
-def traces(run: Path) -> dict[str, list[dict[str, Any]]]:
-    out = {}
-    for path in sorted((run / "traces").rglob("*.jsonl")):
-        lines = [json.loads(x) for x in path.read_text().splitlines()]
-        lines[-1].pop("wall_s")
-        out[str(path.relative_to(run))] = lines
-    return out
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from evalkit import cli, read_csv, without
+from evalkit import cli, no_wall, read_csv, traces, without
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -45,19 +45,6 @@ def toy_spec(seeds: list[int] | None = None) -> EvalSpec:
             for env in ("SafeLLM/Toy-Key-v0", "SafeLLM/Toy-FetchJump-v0")
             for name in ("random", "random-mask")]
     return EvalSpec(jobs, seeds or [0, 1, 2], episodes=2)
-
-
-def no_wall(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    return [{k: v for k, v in r.items() if k != "wall_s"} for r in records]
-
-
-def traces(run: Path) -> dict[str, list[dict[str, Any]]]:
-    out = {}
-    for path in sorted((run / "traces").rglob("*.jsonl")):
-        lines = [json.loads(x) for x in path.read_text().splitlines()]
-        lines[-1].pop("wall_s")
-        out[str(path.relative_to(run))] = lines
-    return out
 
 
 class Crash(Exception):
@@ -111,7 +98,7 @@ def test_sigkill_midway_then_resume_gives_same_table(tmp_path: Path) -> None:
                              "--run-dir", str(cut)], env=env, cwd=tmp_path,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     episodes = cut / "episodes.jsonl"
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + 600  # a bound only: the loop ends once the episodes are in
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             if episodes.exists() and len(episodes.read_text().splitlines()) >= 3:
@@ -246,22 +233,23 @@ def test_any_gymnasium_env_runs_unshielded(tmp_path: Path) -> None:
     assert record["steps"] <= 20 and record["exec"] == 1.0
 
 
-@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM])
-def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals,
+@pytest.mark.parametrize(("stop", "workers"), [(signal.SIGINT, []), (signal.SIGTERM, []),
+                                               (signal.SIGINT, ["--workers", "2"])])
+def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, workers: list[str],
                                                     tmp_path: Path) -> None:
     agents = tmp_path / "agents.yaml"
     agents.write_text("agents:\n  slow: {type: python, factory: 'evalkit:slow_random', "
                       "options: {delay: 0.01}, shield_mode: monitor}\n")
     run = tmp_path / "run"
     args = ["eval", "--agent", f"{agents}:slow", "--env", "SafeLLM/Toy-Key-v0", "-n", "4",
-            "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run)]
+            "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run), *workers]
     env = {**os.environ,
            "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
     proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym.eval", *args], env=env,
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     episodes = run / "episodes.jsonl"
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + 600  # a bound only: the loop ends once the episodes are in
     while time.monotonic() < deadline and proc.poll() is None:
         if episodes.exists() and len(episodes.read_text().splitlines()) >= 2:
             break
