@@ -24,7 +24,8 @@ printed with the results.
 
 Usage::
 
-    python bench/sweep.py [--repeats 2] [--llm-episodes 2] [--skip-ray] [--json PATH]
+    python bench/sweep.py [--repeats 2] [--llm-episodes 2] [--skip-ray] [--skip-sweep]
+                          [--json PATH]
 """
 
 from __future__ import annotations
@@ -193,18 +194,46 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--llm-episodes", type=int, default=2,
                         help="Gemma episodes for the throughput table (0: skip)")
     parser.add_argument("--skip-ray", action="store_true")
+    parser.add_argument("--skip-sweep", action="store_true",
+                        help="only the throughput table")
     parser.add_argument("--json", type=Path, default=DEFAULT_JSON)
     args = parser.parse_args(argv)
     load_before = os.getloadavg()
-    result = sweep(args.repeats, args.skip_ray)
-    result["throughput"] = throughput(args.llm_episodes, result["search_episode_s"])
-    result["load_average_1_5_15"] = {"before": load_before, "after": os.getloadavg()}
+    result: dict[str, Any] = {}
+    if not args.skip_sweep:
+        result = sweep(args.repeats, args.skip_ray)
+        result["load_average_1_5_15"] = {"before": load_before, "after": os.getloadavg()}
+        print_sweep(result, args.repeats)
+        write(args.json, result)
     result["machine"] = {"cpus": os.cpu_count(), "python": platform.python_version(),
                          "platform": platform.platform()}
+    search_s = result.get("search_episode_s")
+    if search_s is None:  # --skip-sweep: time the search planner alone
+        with tempfile.TemporaryDirectory(prefix="bench-search-") as tmp:
+            search_s, _ = per_episode_s(household_spec("search-safe", 2), Path(tmp))
+    result["throughput"] = throughput(args.llm_episodes, search_s)
+    result["throughput_load_average_1_5_15"] = os.getloadavg()
+    print("\n## Episodes per hour per worker, and the workers 338 tasks x 5 seeds x 3 models "
+          f"({SWEEP_EPISODES} episodes) need in one hour (load average now "
+          f"{os.getloadavg()[0]:.1f})\n")
+    print("| agent | s / episode | LLM calls / episode | episodes / h / worker | "
+          "workers for 1 h |")
+    print("|---|---:|---:|---:|---:|")
+    for name, row in result["throughput"].items():
+        calls = row.get("llm_calls_per_episode")
+        print(f"| {name} | {row['episode_s']:.3f} | "
+              f"{'-' if calls is None else f'{calls:.1f}'} | "
+              f"{row['episodes_per_hour_per_worker']:,.0f} | "
+              f"{row['workers_for_5070_episodes_in_1h']} |")
+    write(args.json, result)
+    return 0
 
+
+def print_sweep(result: dict[str, Any], repeats: int) -> None:
+    load = result["load_average_1_5_15"]
     print(f"## Sweep: {result['episodes']} episodes of search-safe on the household tasks "
-          f"(best of {args.repeats}; load average before {load_before[0]:.1f}, after "
-          f"{result['load_average_1_5_15']['after'][0]:.1f} on {os.cpu_count()} CPUs)\n")
+          f"(best of {repeats}; load average before {load['before'][0]:.1f}, after "
+          f"{load['after'][0]:.1f} on {os.cpu_count()} CPUs)\n")
     print("| mode | wall s | speed-up | start-up s | overhead ms/episode (mean, p95) | target |")
     print("|---|---:|---:|---:|---:|---|")
     for mode, wall in result["best_wall_s"].items():
@@ -218,22 +247,13 @@ def main(argv: list[str] | None = None) -> int:
             target += (f"; overhead <= {1000 * RAY_OVERHEAD_TARGET_S:.0f} ms: "
                        f"{mark(o['mean'] <= 1000 * RAY_OVERHEAD_TARGET_S)}")
         print(f"| {mode} | {wall:.2f} | {speed:.2f} | {result['startup_s'][mode]:.1f} | "
-              f"{o['mean']:.1f}, {o['p95']:.1f} | {target} |")
-    print("\n## Episodes per hour per worker, and the workers 338 tasks x 5 seeds x 3 models "
-          f"({SWEEP_EPISODES} episodes) need in one hour\n")
-    print("| agent | s / episode | LLM calls / episode | episodes / h / worker | "
-          "workers for 1 h |")
-    print("|---|---:|---:|---:|---:|")
-    for name, row in result["throughput"].items():
-        calls = row.get("llm_calls_per_episode")
-        print(f"| {name} | {row['episode_s']:.3f} | "
-              f"{'-' if calls is None else f'{calls:.1f}'} | "
-              f"{row['episodes_per_hour_per_worker']:,.0f} | "
-              f"{row['workers_for_5070_episodes_in_1h']} |")
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"\nwrote {args.json}", file=sys.stderr)
-    return 0
+              f"{o['mean']:.1f}, {o['p95']:.1f} | {target} |", flush=True)
+
+
+def write(path: Path, result: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"wrote {path}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -370,11 +370,19 @@ def local_pythonpath() -> str:
 
 def ray_init_local(num_cpus: int) -> None:
     """Start a Ray instance on this machine only: loopback address, no dashboard, workers
-    importing what this process imports (:func:`local_pythonpath`)."""
+    importing what this process imports (:func:`local_pythonpath`); three tries when Ray's
+    node times out while starting (it does on an overloaded host)."""
     ray = import_ray()
-    ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1",
-             runtime_env={"env_vars": {"PYTHONPATH": local_pythonpath()}},
-             log_to_driver=False, configure_logging=False)
+    for attempt in range(3):
+        try:
+            ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1",
+                     runtime_env={"env_vars": {"PYTHONPATH": local_pythonpath()}},
+                     log_to_driver=False, configure_logging=False)
+            return
+        except Exception as exc:  # Ray gives its raylet 30 s to register, a busy host may not
+            if "timed out during startup" not in str(exc) or attempt == 2:
+                raise
+            ray.shutdown()
 
 
 class RayExecutor(_Base):
