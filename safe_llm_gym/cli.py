@@ -402,6 +402,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         print(json.dumps(summary, indent=2))
         return 0
     from .agents.rl_seeds import train_seeds
+    from .eval.executors import ExecutorUnavailable
 
     if args.seed is not None:
         raise _UsageError("give --seed or --seeds, not both")
@@ -409,7 +410,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         rows = train_seeds(args.agent, args.env, args.seeds,
                            executor=args.executor or "inprocess", workers=args.workers,
                            address=args.address, out_dir=args.out, **overrides)
-    except (ValueError, KeyError, FileNotFoundError, ImportError) as exc:
+    except (ValueError, KeyError, FileNotFoundError, ExecutorUnavailable) as exc:
         raise _UsageError(str(exc).strip("'\"")) from exc
     print(json.dumps(rows, indent=2))
     return 0

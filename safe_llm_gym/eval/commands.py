@@ -62,11 +62,13 @@ def _guard(handler: Handler) -> Handler:
     """Turn expected failures into a one-line message and exit status 2."""
 
     def run(args: argparse.Namespace) -> int:
+        from safe_llm_gym.eval.executors import ExecutorUnavailable
         from safe_llm_gym.eval.runner import RunFolderError
 
         try:
             return handler(args)
-        except (_Usage, RunFolderError, ValueError, KeyError, FileNotFoundError) as exc:
+        except (_Usage, RunFolderError, ExecutorUnavailable, ValueError, KeyError,
+                FileNotFoundError) as exc:
             text = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
             _error(str(text))
             return 2

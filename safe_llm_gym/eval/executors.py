@@ -24,8 +24,8 @@ When the caller stops reading (Ctrl-C, an error while committing), the episodes 
 are abandoned and their workers stopped, so nothing stale reaches a later run.
 
 Contents: :class:`Executor`, :class:`InProcessExecutor`, :class:`ProcessExecutor`,
-:class:`RayExecutor`, :class:`WorkerLost`, :data:`EXECUTORS`, :func:`make_executor`,
-:func:`import_ray`, :func:`ray_init_local`, :func:`local_pythonpath`.
+:class:`RayExecutor`, :class:`WorkerLost`, :class:`ExecutorUnavailable`, :data:`EXECUTORS`,
+:func:`make_executor`, :func:`import_ray`, :func:`ray_init_local`, :func:`local_pythonpath`.
 
 Example:
     >>> from safe_llm_gym.eval.agents import resolve_agent
@@ -53,6 +53,7 @@ from safe_llm_gym.eval.runner import EpisodeOutcome, EpisodeTask, EpisodeWorker
 __all__ = [
     "EXECUTORS",
     "Executor",
+    "ExecutorUnavailable",
     "InProcessExecutor",
     "ProcessExecutor",
     "RayExecutor",
@@ -69,6 +70,10 @@ _RAY_HINT = "pip install 'safe-llm-gym[ray]' (or pip install ray)"
 
 class WorkerLost(RuntimeError):
     """An episode's worker died ``max_attempts`` times: the episode is not run again."""
+
+
+class ExecutorUnavailable(RuntimeError):
+    """The executor cannot run here: Ray is not installed, or its local node did not start."""
 
 
 @runtime_checkable
@@ -353,11 +358,11 @@ class _RayWorker:
 
 
 def import_ray() -> Any:
-    """The ``ray`` module, or an ImportError that says how to install it."""
+    """The ``ray`` module; :class:`ExecutorUnavailable` saying how to install it if missing."""
     try:
         import ray
     except ImportError as exc:
-        raise ImportError(f"--executor ray needs Ray: {_RAY_HINT}") from exc
+        raise ExecutorUnavailable(f"--executor ray needs Ray: {_RAY_HINT}") from exc
     return ray
 
 
@@ -370,19 +375,24 @@ def local_pythonpath() -> str:
 
 def ray_init_local(num_cpus: int) -> None:
     """Start a Ray instance on this machine only: loopback address, no dashboard, workers
-    importing what this process imports (:func:`local_pythonpath`); three tries when Ray's
-    node times out while starting (it does on an overloaded host)."""
+    importing what this process imports (:func:`local_pythonpath`).
+
+    :raises ExecutorUnavailable: Ray's node did not register within Ray's own 30 s (an overloaded
+        host); the message says so.
+    """
     ray = import_ray()
-    for attempt in range(3):
-        try:
-            ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1",
-                     runtime_env={"env_vars": {"PYTHONPATH": local_pythonpath()}},
-                     log_to_driver=False, configure_logging=False)
-            return
-        except Exception as exc:  # Ray gives its raylet 30 s to register, a busy host may not
-            if "timed out during startup" not in str(exc) or attempt == 2:
-                raise
-            ray.shutdown()
+    try:
+        ray.init(num_cpus=num_cpus, include_dashboard=False, _node_ip_address="127.0.0.1",
+                 runtime_env={"env_vars": {"PYTHONPATH": local_pythonpath()}},
+                 log_to_driver=False, configure_logging=False)
+    except Exception as exc:
+        if "timed out during startup" not in str(exc):
+            raise
+        raise ExecutorUnavailable(
+            "the local Ray instance did not start: Ray gives its node 30 s to register, and "
+            f"this machine (load average {os.getloadavg()[0]:.0f} on {os.cpu_count()} CPUs) "
+            "did not make it; try again when it is less busy, or use --workers N (local "
+            "processes)") from None
 
 
 class RayExecutor(_Base):

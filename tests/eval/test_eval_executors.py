@@ -34,6 +34,7 @@ from safe_llm_gym.agents.llm.backend import ChatRequest, Message
 from safe_llm_gym.agents.llm.calllog import CallLog
 from safe_llm_gym.eval.agents import AgentSpec, resolve_agent
 from safe_llm_gym.eval.executors import (
+    ExecutorUnavailable,
     InProcessExecutor,
     ProcessExecutor,
     RayExecutor,
@@ -290,10 +291,14 @@ def test_cli_rejects_executor_options_that_do_not_fit(
 
 
 def test_ray_executor_without_ray_says_how_to_install_it(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
     monkeypatch.setitem(sys.modules, "ray", None)  # import ray -> ImportError
-    with pytest.raises(ImportError, match=r"pip install 'safe-llm-gym\[ray\]'"):
-        run_eval(MIXED, tmp_path, progress=False, executor=RayExecutor(workers=1))
+    with pytest.raises(ExecutorUnavailable, match=r"pip install 'safe-llm-gym\[ray\]'"):
+        run_eval(MIXED, tmp_path / "py", progress=False, executor=RayExecutor(workers=1))
+    assert cli(["eval", "--agent", "random", "--env", "SafeLLM/Toy-Key-v0", "--executor",
+                "ray", "--no-progress", "--run-dir", str(tmp_path / "cli")]) == 2
+    assert "--executor ray needs Ray: pip install" in capsys.readouterr().err
 
 
 # --------------------------------------------------------------------------------------------
