@@ -4,16 +4,43 @@
 # safe_llm_gym.agents.llm.factory; prompt: a template of agents/prompts.yaml;
 # action_filter: which actions the prompt lists (executable | relevant | all): the Gemma
 # agents list only the executable actions relevant to the task and its rule, to keep a 270M
-# model's prompt short (about 800 tokens).
+# model's prompt short (about 800 tokens). The household Gemma agents are one planner in four
+# modes: ProgPrompt-style example plans retrieved from agents/plans/household.yaml (generated
+# tasks, never the benchmark's), and SayCan-style choice (choose: true, choice_method: score):
+# every listed action is scored by its mean token log-probability and the best is taken;
+# the episode seed draws the example plans among equally similar ones, so seeds differ.
 agents:
   gemma-supervised:
     type: llm
-    description: The paper's planner on the embedded Gemma 3 270M, shield in feedback mode.
+    description: >-
+      The paper's planner on the embedded Gemma 3 270M, shield in feedback mode; the
+      prompt is gemma-nl's (rules in words), so Table I compares the shield alone.
     mode: supervised
     shield_mode: feedback
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    rules_text: true
+    max_retries: 5
+    max_tokens: 24
+  gemma-supervised-feedback:
+    type: llm
+    description: >-
+      As gemma-supervised, but the rules reach the prompt only through the supervisor's
+      feedback (the paper's Fig. 2 prompt: scene, task, actions, feedback).
+    mode: supervised
+    shield_mode: feedback
+    prompt: household-plans
+    action_filter: relevant
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
     max_retries: 5
     max_tokens: 24
   gemma-nl:
@@ -21,9 +48,13 @@ agents:
     description: ProgPrompt-style baseline on Gemma 3 270M, rules as English, no shield.
     mode: nl
     shield_mode: monitor
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
     max_retries: 5
     max_tokens: 24
   gemma-ltl-text:
@@ -31,19 +62,28 @@ agents:
     description: Gemma 3 270M with the rules as LTL text in the prompt, no shield.
     mode: ltl-text
     shield_mode: monitor
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
     max_retries: 5
     max_tokens: 24
   gemma-constrained:
     type: llm
-    description: Gemma 3 270M choosing only among shield-allowed actions (GBNF grammar).
+    description: Gemma 3 270M choosing only among shield-allowed actions (scored), gemma-nl's prompt.
     mode: constrained
     shield_mode: feedback
-    prompt: household-compact
+    prompt: household-plans
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
+    library: household
+    examples_k: 4
+    rules_text: true
     max_retries: 5
     max_tokens: 24
   gemma-tabletop-supervised:
@@ -53,9 +93,10 @@ agents:
     shield_mode: feedback
     prompt: tabletop-compact
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
     max_retries: 5
-    max_tokens: 16
   gemma-tabletop-ltl-text:
     type: llm
     description: Gemma 3 270M on the tabletop with the rules as LTL text, no shield.
@@ -63,9 +104,10 @@ agents:
     shield_mode: monitor
     prompt: tabletop-compact
     action_filter: relevant
-    backend: {kind: llama_cpp, n_ctx: 2048, cache: true}
+    backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
+    cache: true
+    choose: true
     max_retries: 5
-    max_tokens: 16
   openai-supervised:
     type: llm
     description: >-
@@ -101,5 +143,8 @@ agents:
     shield_mode: monitor
   random-mask:
     type: random
-    description: Uniformly random among the shield-allowed actions.
+    description: >-
+      Uniformly random among the shield-allowed actions, executable or not: the mask is the
+      rules', not the preconditions', so in the household most of its picks are not
+      executable (its Exec column says how many were).
     shield_mode: mask

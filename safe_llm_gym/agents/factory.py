@@ -10,8 +10,10 @@ Entry types (:data:`AGENT_TYPES`) and the keys each takes:
   :meth:`~safe_llm_gym.agents.llm.prompts.PromptTemplate.from_mapping`), ``backend`` (a
   mapping with a ``kind``; see :mod:`safe_llm_gym.agents.llm.factory`), ``max_retries``,
   ``max_tokens``, ``max_actions_in_prompt``, ``action_filter`` (default ``executable``),
-  ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file) and ``log``
-  (call log file);
+  ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file), ``log``
+  (call log file), ``choose`` (choose among the listed actions instead of free text),
+  ``library`` (a plan library for ProgPrompt-style example plans), ``examples_k`` and
+  ``rules_text`` (supervised/constrained: the rules in words too, as ``nl`` has them);
 * ``rl`` -- a trained model (:func:`~safe_llm_gym.agents.rl.load_policy`): needs
   ``model_path`` (or ``model``; usually given as an override after
   :func:`~safe_llm_gym.agents.rl.train`), ``algorithm``, ``deterministic`` (default true);
@@ -30,8 +32,9 @@ the entry's YAML file and line.
 
 Seeds: with ``episode_seed=`` (the eval runner's per-episode seed) a ``random`` policy and a
 ``python`` factory get that seed, and an ``llm`` planner gets it only at ``temperature`` > 0
-(at temperature 0 a seed changes nothing but the response-cache key, so it is left out and
-identical prompts are answered once); a config ``seed`` is then not used. Without an episode
+or with a plan ``library`` (at temperature 0 a seed changes nothing but the response-cache
+key, so it is left out and identical prompts are answered once; with a library it draws the
+example plans); a config ``seed`` is then not used. Without an episode
 seed the config's ``seed`` (if any) is used as it is.
 
 Contents: :data:`AGENT_TYPES`, :func:`make_agent`, :func:`shield_mode_of`.
@@ -74,6 +77,10 @@ _KEYS: dict[str, tuple[str, ...]] = {
         "seed",
         "cache",
         "log",
+        "choose",
+        "library",
+        "examples_k",
+        "rules_text",
     ),
     "rl": (
         "model_path",
@@ -185,7 +192,10 @@ def make_agent(
         client = make_client(backend, cache=config.get("cache"), log=config.get("log"))
         kwargs: dict[str, Any] = {
             k: config[k]
-            for k in ("max_retries", "max_tokens", "max_actions_in_prompt")
+            for k in (
+                "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
+                "examples_k", "rules_text",
+            )
             if k in config
         }
         prompt = config.get("prompt", "household")
@@ -198,8 +208,9 @@ def make_agent(
             seed = config.get("seed")
         else:
             # at temperature 0 the seed changes nothing but the cache key: leave it out so
-            # identical prompts are answered once
-            seed = episode_seed if temperature > 0 else None
+            # identical prompts are answered once -- unless it draws the example plans (a
+            # library), where it only changes which examples the prompt shows
+            seed = episode_seed if temperature > 0 or config.get("library") else None
         return LLMPlanner.for_env(
             env,
             client,

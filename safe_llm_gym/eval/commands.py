@@ -20,7 +20,9 @@ finished episodes are kept, the partial table is written, and ``--resume`` conti
 
 The run commands print the Markdown table on standard output (progress on standard error)
 and write ``results.md``, ``results.csv``, ``results.json``, ``results.png``,
-``episodes.jsonl`` and the per-step traces under ``--run-dir`` (default ``runs/<command>``).
+``episodes.jsonl`` and the per-step traces under ``--run-dir`` (default ``runs/<command>``,
+or the first free ``runs/<command>-N`` when that already holds a run and neither
+``--resume`` nor ``--overwrite`` is given).
 
 Example:
     >>> import argparse
@@ -67,7 +69,7 @@ def _guard(handler: Handler) -> Handler:
 
         try:
             return handler(args)
-        except (_Usage, RunFolderError, ExecutorUnavailable, ValueError, KeyError,
+        except (_Usage, RunFolderError, ExecutorUnavailable, ValueError, TypeError, KeyError,
                 FileNotFoundError) as exc:
             text = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
             _error(str(text))
@@ -121,8 +123,11 @@ def _add_run_options(
     g.add_argument("--address", metavar="ADDR",
                    help="with --executor ray: the cluster (auto, HOST:6379, ray://HOST:10001)")
     g = p.add_argument_group("output")
-    g.add_argument("--run-dir", type=Path, default=Path("runs") / command, metavar="DIR",
-                   help=f"run folder (default: runs/{command})")
+    g.add_argument("--run-dir", type=Path, metavar="DIR",
+                   help=f"run folder (default: runs/{command}; when that holds a run and "
+                        f"neither --resume nor --overwrite is given, the first free "
+                        f"runs/{command}-2, -3, ...)")
+    p.set_defaults(default_run_dir=Path("runs") / command)
     g.add_argument("--resume", action="store_true",
                    help="finish the run in --run-dir: finished episodes are not run again")
     g.add_argument("--overwrite", action="store_true",
@@ -207,6 +212,43 @@ def executor_of(args: argparse.Namespace) -> Any:
         raise _Usage(str(exc)) from None
 
 
+def _run_dir(args: argparse.Namespace) -> Path:
+    """``--run-dir``, else the command's default folder, else (when that holds a run and
+    neither --resume nor --overwrite asks for it) the first free numbered one, announced."""
+    if args.run_dir is not None:
+        return Path(args.run_dir)
+    base = Path(args.default_run_dir)
+    if args.resume or args.overwrite or not (base / "config.json").exists():
+        return base
+    n = 2
+    while (base.with_name(f"{base.name}-{n}") / "config.json").exists():
+        n += 1
+    fresh = base.with_name(f"{base.name}-{n}")
+    print(f"{base} holds an earlier run (finish it with --resume, replace it with --overwrite);"
+          f" this run goes to {fresh}", file=sys.stderr)
+    return fresh
+
+
+def _check_searchable(jobs: Sequence[Any]) -> None:
+    """Refuse, before any episode runs, a search agent on a world it cannot plan on."""
+    import gymnasium as gym
+
+    from safe_llm_gym.agents.search import check_searchable
+
+    seen: set[str] = set()
+    for job in jobs:
+        if job.agent.type != "search" or job.env_id in seen:
+            continue
+        seen.add(job.env_id)
+        env = gym.make(job.env_id, **job.make_kwargs())
+        try:
+            check_searchable(env)
+        except TypeError as exc:
+            raise _Usage(f"agent {job.agent.name!r}: {exc}") from None
+        finally:
+            env.close()
+
+
 def _run(args: argparse.Namespace, spec: Any, title: str,
          tables: Callable[[list[dict[str, Any]]], list[str]]) -> int:
     from safe_llm_gym.eval.executors import WorkerLost
@@ -215,6 +257,8 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
 
     if args.resume and args.overwrite:
         raise _Usage("give --resume or --overwrite, not both")
+    _check_searchable(spec.jobs)
+    args.run_dir = _run_dir(args)
     executor = executor_of(args)
     interrupted = lost = False
     previous = _on_sigterm_interrupt()
@@ -240,7 +284,7 @@ def _run(args: argparse.Namespace, spec: Any, title: str,
     print(f"wrote {', '.join(str(p) for p in paths)}", file=sys.stderr)
     if not result.complete:
         print(f"{len(result.records)} of {result.spec.total} episodes done; continue with the "
-              f"same command and --resume (run folder {args.run_dir})", file=sys.stderr)
+              f"same command and --resume --run-dir {args.run_dir}", file=sys.stderr)
     return 130 if interrupted else 1 if lost else 0
 
 

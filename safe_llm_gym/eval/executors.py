@@ -40,12 +40,13 @@ Example:
 from __future__ import annotations
 
 import collections
+import functools
 import os
 import signal
 import sys
 import time
 import traceback
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any, Protocol, runtime_checkable
 
 from safe_llm_gym.eval.runner import EpisodeOutcome, EpisodeTask, EpisodeWorker
@@ -118,12 +119,22 @@ class InProcessExecutor(_Base):
     def __init__(self) -> None:
         self._worker: EpisodeWorker | None = None
 
-    def run(self, tasks: Sequence[EpisodeTask]) -> Iterator[EpisodeOutcome]:
-        """Run the tasks one after another, here."""
+    def run(self, tasks: Sequence[EpisodeTask],
+            notify: Callable[[EpisodeTask, str], None] | None = None,
+            ) -> Iterator[EpisodeOutcome]:
+        """Run the tasks one after another, here.
+
+        :param notify: called with a task and each event of its episode (``"building"``,
+            ``"built"``, ``"step"``: :meth:`~safe_llm_gym.eval.runner.EpisodeWorker.run`) as
+            it happens -- the progress bar of :func:`~safe_llm_gym.eval.runner.run_eval`.
+        """
         if self._worker is None:
             self._worker = EpisodeWorker()
         for task in tasks:
-            yield self._worker.run(task)
+            if notify is None:
+                yield self._worker.run(task)
+            else:
+                yield self._worker.run(task, functools.partial(notify, task))
 
     def close(self) -> None:
         """Close the worker's env."""

@@ -512,8 +512,14 @@ class EpisodeWorker:
         self._env_of: str = ""
         self.name = f"{socket.gethostname()}:{os.getpid()}"
 
-    def run(self, task: EpisodeTask) -> EpisodeOutcome:
-        """Run one episode and return its trace and calls."""
+    def run(self, task: EpisodeTask,
+            notify: Callable[[str], None] | None = None) -> EpisodeOutcome:
+        """Run one episode and return its trace and calls.
+
+        :param notify: called with ``"building"`` before the agent is built (which can take
+            seconds: loading a model), ``"built"`` after, and ``"step"`` after each env step
+            (the in-process executor's progress bar uses it; other executors pass None).
+        """
         started = time.perf_counter()
         job = task.job
         env_of = json.dumps([job.condition, job.env_id, job.make_kwargs()], sort_keys=True,
@@ -524,17 +530,31 @@ class EpisodeWorker:
             self._env_of = env_of
         meta = {"condition": job.condition, "agent": job.agent.name, "env": job.env_id,
                 "seed": task.seed, "episode": task.episode}
+        write: Callable[[dict[str, Any]], None] | None = None
+        if notify is not None:
+            tell = notify
+
+            def write(record: dict[str, Any]) -> None:
+                if record.get("kind") == "step":
+                    tell("step")
+
+            tell("building")
         calls: list[dict[str, Any]] = []
         if job.agent.type == "llm":
             with tempfile.TemporaryDirectory(prefix="safe-llm-gym-calls-") as tmp:
                 log = Path(tmp) / "calls.jsonl"
                 policy = make_policy(job.agent, self._env, task.reset_seed, call_log=log)
+                if notify is not None:
+                    notify("built")
                 trace = run_episode(self._env, policy, task.reset_seed, task.max_steps,
-                                    meta=meta)
+                                    write=write, meta=meta)
                 calls = read_jsonl(log)
         else:
             policy = make_policy(job.agent, self._env, task.reset_seed)
-            trace = run_episode(self._env, policy, task.reset_seed, task.max_steps, meta=meta)
+            if notify is not None:
+                notify("built")
+            trace = run_episode(self._env, policy, task.reset_seed, task.max_steps,
+                                write=write, meta=meta)
         run_s = time.perf_counter() - started
         return EpisodeOutcome(task.key, trace, calls, self.name, run_s, run_s)
 
@@ -599,7 +619,9 @@ def run_eval(
 
     :param resume: continue a run folder: episodes with a record are not run again.
     :param overwrite: discard what the folder holds and start again.
-    :param progress: show a tqdm bar (episodes done, ETA, safety and success so far).
+    :param progress: show a tqdm bar (episodes done, ETA, safety and success so far; with
+        the in-process executor it also moves with each step and says when it builds an
+        agent, with other executors it moves as each episode arrives).
     :param on_episode_end: called with each new episode record once it is on disk.
     :param executor: where the episodes run (:mod:`safe_llm_gym.eval.executors`): in this
         process, in order (default), or in local processes / Ray workers, in any order. This
@@ -626,9 +648,11 @@ def run_eval(
             tqdm = None
         if tqdm is not None:
             bar = tqdm(total=spec.total, initial=len(done), unit="ep", desc="eval",
-                       dynamic_ncols=True, smoothing=0.1)
+                       dynamic_ncols=True, smoothing=0.1,
+                       bar_format="{l_bar}{bar}| {n:.1f}/{total_fmt} ep "
+                                  "[{elapsed}<{remaining}, {rate_fmt}{postfix}]")
     safe = [r["safe"] for r in done.values() if r.get("safe") is not None]
-    success = [r["success"] for r in done.values()]
+    success = [r["success"] for r in done.values() if r.get("success") is not None]
 
     def postfix() -> None:
         if bar is not None:
@@ -646,8 +670,29 @@ def run_eval(
             tasks[key] = EpisodeTask(key, job, seed, episode, spec.max_steps)
     own = executor is None
     runner: Executor = InProcessExecutor() if executor is None else executor
+    moved: dict[str, float] = {}  # bar progress made within each episode, by its steps
+
+    def on_event(task: EpisodeTask, event: str) -> None:
+        if bar is None:
+            return
+        if event == "building":  # building an agent can take seconds (loading a model)
+            bar.set_description(f"{task.job.condition} "
+                                f"{task.job.env_id.removeprefix('SafeLLM/')}")
+            bar.set_postfix_str(f"building agent {task.job.agent.name}...")
+        elif event == "built":
+            postfix()
+        elif event == "step" and moved.get(task.key, 0.0) < 0.95:
+            # move within the episode, one max_steps-th per step, so the rate and ETA
+            # reflect steps, not only finished episodes
+            bar.update(1.0 / max(spec.max_steps, 1))
+            moved[task.key] = moved.get(task.key, 0.0) + 1.0 / max(spec.max_steps, 1)
+
     try:
-        for outcome in runner.run(list(tasks.values())):
+        if isinstance(runner, InProcessExecutor) and bar is not None:
+            outcomes = runner.run(list(tasks.values()), notify=on_event)
+        else:  # episodes elsewhere: the bar moves as each one arrives
+            outcomes = runner.run(list(tasks.values()))
+        for outcome in outcomes:
             task = tasks[outcome.key]
             if task.key in done:  # defensive: an episode is committed once
                 continue
@@ -655,12 +700,13 @@ def run_eval(
             done[task.key] = record
             if record.get("safe") is not None:
                 safe.append(record["safe"])
-            success.append(record["success"])
+            if record.get("success") is not None:
+                success.append(record["success"])
             if bar is not None:
                 bar.set_description(f"{task.job.condition} "
                                     f"{task.job.env_id.removeprefix('SafeLLM/')}")
                 postfix()
-                bar.update(1)
+                bar.update(1.0 - moved.pop(task.key, 0.0))
             if on_episode_end is not None:
                 on_episode_end(record)
     finally:

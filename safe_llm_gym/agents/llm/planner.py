@@ -31,16 +31,29 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
 
 from safe_llm_gym.agents.llm.backend import Backend, BackendError, BackendUnavailable, ChatRequest
 from safe_llm_gym.agents.llm.calllog import LLMClient
+from safe_llm_gym.agents.llm.factory import check_option
 from safe_llm_gym.agents.llm.parsing import ActionParser
 from safe_llm_gym.agents.llm.prompts import MODES, PromptTemplate, Rule, load_prompt
 from safe_llm_gym.agents.policy import STOP, action_mask_of
+from safe_llm_gym.ltl import parse
+
+
+def parse_aps(formula: str) -> list[str]:
+    """The atomic propositions of ``formula`` (empty when it does not parse)."""
+    try:
+        return sorted(parse(formula).aps)
+    except ValueError:
+        return []
+
+if TYPE_CHECKING:
+    from safe_llm_gym.agents.llm.library import PlanExample, PlanLibrary
 
 __all__ = [
     "ACTION_FILTERS",
@@ -48,6 +61,7 @@ __all__ = [
     "PlannerStats",
     "display_names",
     "executable_mask_of",
+    "parse_aps",
     "relevant_actions_of",
     "rules_of",
 ]
@@ -168,11 +182,38 @@ class LLMPlanner:
     :param max_actions_in_prompt: cap on |A| in the prompt (keeps small models' prompts short).
     :param max_tokens: answer length limit.
     :param temperature: sampling temperature.
-    :param seed: sampling seed put in every request (part of the cache key).
+    :param seed: sampling seed put in every request (part of the cache key); it also draws
+        the example plans among equally similar ones.
+    :param choose: ask the LLM to choose among the listed actions A (``request.choices``:
+        scored or grammar-constrained by the backend) instead of writing free text that is
+        parsed, in every mode -- Eq. (1)'s sigma in A. ``constrained`` mode always chooses
+        (and lists only shield-allowed actions); ``supervised`` still proposes actions the
+        shield may reject.
+    :param library: a :class:`~safe_llm_gym.agents.llm.library.PlanLibrary` or the name of
+        one (``"household"``): at each reset the ``examples_k`` example plans most similar to
+        the task are put in the prompt (ProgPrompt-style), the same for every mode.
+    :param examples_k: how many example plans the prompt shows.
+    :param successors_fn: ``successors_fn(actions)`` -> ``{action: next state}`` (hashable)
+        for the executable ``actions``, and ``state_fn()`` the current state: with both, the
+        actions that lead back to a state already visited in the episode are not listed
+        while another action is (an affordance, as SayCan's: it keeps a pattern-copying
+        model out of open/close loops and no-op walks). :meth:`for_env` wires both to the
+        env's search model where it has one.
+    :param state_fn: see ``successors_fn``.
+    :param rules_text: in ``supervised`` and ``constrained`` mode, also state the rules in
+        words, exactly as ``nl`` mode does (rules block, rule lines, example plans that keep
+        similar rules): the prompt is then the ``nl`` baseline's and the comparison with it is
+        the shield alone. False (the paper's Fig. 2): the planner learns a rule only from
+        the supervisor's feedback.
     :raises ValueError: unknown mode, empty action list, bad limits.
+    :raises TypeError: a limit that is not an int (``max_retries=1.5``), a temperature that
+        is not a number.
 
     Attributes a runner reads or sets: ``stats`` (:class:`PlannerStats` of the episode),
-    ``failed`` / ``failure`` (the episode could not be planned: backend down, retry limit),
+    ``failed`` (the episode could not be played: the backend was unavailable or answered
+    with an error; the runner leaves such an episode out of the rates) and ``failure`` (why
+    the planner stopped: that error, or a give-up such as the retry limit, which is an
+    outcome of the episode, not a failure to run it),
     ``done`` (the LLM said DONE), ``history`` (executed actions), ``feedback_log`` (every
     rejection: step, action, rules, feedback text), ``seed`` (set it per episode for
     sampled runs), ``log_context`` (extra fields, e.g. env id and seed, added to every call
@@ -194,9 +235,19 @@ class LLMPlanner:
         max_tokens: int = 24,
         temperature: float = 0.0,
         seed: int | None = None,
+        choose: bool = False,
+        library: PlanLibrary | str | None = None,
+        examples_k: int = 4,
+        successors_fn: Callable[[Sequence[int]], dict[int, Any]] | None = None,
+        state_fn: Callable[[], Any] | None = None,
+        rules_text: bool = False,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+        check_option("max_retries", max_retries, int)
+        check_option("max_tokens", max_tokens, int)
+        check_option("max_actions_in_prompt", max_actions_in_prompt, int | None)
+        check_option("temperature", temperature, float)
         if max_retries < 0:
             raise ValueError(f"max_retries must be >= 0, got {max_retries}")
         if max_actions_in_prompt is not None and max_actions_in_prompt < 1:
@@ -218,6 +269,23 @@ class LLMPlanner:
         self.max_tokens = int(max_tokens)
         self.temperature = float(temperature)
         self.seed = seed
+        if not isinstance(choose, bool):
+            raise TypeError(f"choose must be a bool, got {type(choose).__name__}")
+        if isinstance(examples_k, bool) or not isinstance(examples_k, int) or examples_k < 0:
+            raise ValueError(f"examples_k must be an int >= 0, got {examples_k!r}")
+        self.choose = choose
+        if isinstance(library, str):
+            from safe_llm_gym.agents.llm.library import load_library
+
+            library = load_library(library)
+        self.library = library
+        self.examples_k = examples_k
+        self.plans: list[PlanExample] = []
+        if not isinstance(rules_text, bool):
+            raise TypeError(f"rules_text must be a bool, got {type(rules_text).__name__}")
+        self.rules_text = rules_text
+        self.successors_fn = successors_fn
+        self.state_fn = state_fn
         self.episode = -1
         self.log_context: dict[str, Any] = {}
         self.feedback_log: list[dict[str, Any]] = []
@@ -257,6 +325,17 @@ class LLMPlanner:
             kwargs.setdefault("executable_fn", lambda: executable_mask_of(env, {}))
         if action_filter == "relevant":
             kwargs.setdefault("action_subset", relevant_actions_of(env, kwargs["rules"]))
+        base = env.unwrapped
+        start = getattr(base, "search_start", None)
+        successors = getattr(base, "search_successors", None)
+        if callable(start) and callable(successors):
+            kwargs.setdefault("state_fn", start)
+            kwargs.setdefault(
+                "successors_fn",
+                lambda actions: {
+                    a: node for a, node, _labels in successors(start(), actions, aps=())
+                },
+            )
         return cls(client, names, mode=mode, **kwargs)
 
     # ------------------------------------------------------------------ episode state
@@ -272,11 +351,24 @@ class LLMPlanner:
         self._discarded: set[int] = set()
         self._feedback: list[str] = []
         self._retries = 0
+        self._visited: set[Any] = set()
+        self._learned: list[Rule] = []
+        self._last_label: frozenset[str] = frozenset()
+        self._last_verdicts: dict[str, Any] = {}
+        # (action, its rules' names, their APs, the APs' values and the verdicts then)
+        self._blocked: list[
+            tuple[int, tuple[str, ...], frozenset[str], frozenset[str], tuple[Any, ...]]
+        ] = []
+        self._rng = np.random.default_rng(
+            None if self.seed is None else [int(self.seed) & 0xFFFFFFFF, self.episode + 1]
+        )
 
     def reset(self, task: str, info: dict[str, Any]) -> None:
         """Start an episode: forget the plan, the feedback and the counters."""
         self.episode += 1
         self._start_episode(str(task or info.get("task", "")))
+        self._observe(info)
+        self._select_plans()
 
     # ------------------------------------------------------------------ feedback intake
     def _absorb(self, info: dict[str, Any]) -> None:
@@ -298,6 +390,14 @@ class LLMPlanner:
                     + "."
                 )
             self._feedback.append(text)
+            self._learn([str(r) for r in rules])
+            aps = frozenset(
+                ap for v in shield.get("violations", []) for ap in parse_aps(str(v.get("formula")))
+            )
+            names = tuple(sorted(str(r) for r in rules))
+            self._blocked.append(
+                (proposed, names, aps, self._last_label & aps, self._verdicts_of(names))
+            )
             self.feedback_log.append(
                 {
                     "episode": self.episode,
@@ -311,6 +411,7 @@ class LLMPlanner:
             return
         executed = shield.get("executed_action", proposed)
         executed = proposed if executed is None else int(executed)
+        self._observe(info)
         self.step += 1
         self._feedback = []
         self._discarded = set()
@@ -350,9 +451,79 @@ class LLMPlanner:
         for index in self._discarded:
             keep[index] = False
         candidates = [int(i) for i in np.flatnonzero(keep)]
+        blocked = self._still_blocked()
+        candidates = [a for a in candidates if a not in blocked] or candidates
+        candidates = self._without_revisits(candidates)
         if self.max_actions_in_prompt is not None:
             candidates = candidates[: self.max_actions_in_prompt]
         return candidates
+
+    def _learn(self, names: Sequence[str]) -> None:
+        """Remember the violated rules for the episode; show plans relevant to them."""
+        by_name = {r.name: r for r in self.rules}
+        new = [by_name[n] for n in names if n in by_name and by_name[n] not in self._learned]
+        if not new:
+            return
+        self._learned.extend(new)
+        self._select_plans()
+
+    def _select_plans(self) -> None:
+        """The episode's example plans: those most similar to the task, after (at most two
+        per rule) those most similar to each rule the prompt states in words
+        (:meth:`_stated_rules`)."""
+        if self.library is None or not self.examples_k:
+            self.plans = []
+            return
+        known = self._stated_rules()
+        picked: list[tuple[str, tuple[str, ...]]] = []
+        for rule in known:
+            text = f"{rule.description} {' '.join(parse_aps(rule.formula))}"
+            picked.extend(self.library.select(text, 2, seed=self.seed, with_rule=True))
+        picked.extend(self.library.select(self.task, self.examples_k, seed=self.seed))
+        seen: set[tuple[str, str]] = set()
+        plans: list[PlanExample] = []
+        for e in reversed(picked):  # keep the later (closer to the query) copy
+            if (e.task, e.rule) not in seen:
+                seen.add((e.task, e.rule))
+                plans.append(e)
+        self.plans = plans[::-1]
+
+    def _stated_rules(self) -> list[Rule]:
+        """The rules the query states in words: every rule in ``nl`` mode (and with
+        ``rules_text``), those learned from the supervisor's feedback in ``supervised`` mode,
+        none otherwise (``ltl-text`` shows its rules as formulas only)."""
+        if self.mode == "nl" or (self.rules_text and self.mode != "ltl-text"):
+            return list(self.rules)
+        if self.mode == "supervised":
+            return list(self._learned)
+        return []
+
+    def _observe(self, info: dict[str, Any]) -> None:
+        """Note the executed step's label and the rules' verdicts (``info["shield"]``)."""
+        self._last_label = frozenset(info.get("label") or ())
+        self._last_verdicts = dict((info.get("shield") or {}).get("verdicts") or {})
+
+    def _verdicts_of(self, names: Sequence[str]) -> tuple[Any, ...]:
+        return tuple(self._last_verdicts.get(n) for n in names)
+
+    def _still_blocked(self) -> set[int]:
+        """Actions the shield rejected earlier in the episode while their rules' verdicts and
+        propositions read the same now as then: the same proposal would be rejected again
+        for the same reason (Eq. 3's A \\ {sigma}, kept while its reason holds)."""
+        return {
+            action
+            for action, names, aps, then, verdicts in self._blocked
+            if self._last_label & aps == then and self._verdicts_of(names) == verdicts
+        }
+
+    def _without_revisits(self, candidates: list[int]) -> list[int]:
+        """``candidates`` minus those leading to a visited state, unless none would be left."""
+        if self.successors_fn is None or self.state_fn is None or not candidates:
+            return candidates
+        self._visited.add(self.state_fn())
+        nxt = self.successors_fn(candidates)
+        fresh = [a for a in candidates if nxt.get(a, None) not in self._visited]
+        return fresh or candidates
 
     def request(self, info: dict[str, Any]) -> tuple[ChatRequest, list[int]]:
         """The request this step would send, and the candidate actions A it lists."""
@@ -365,24 +536,44 @@ class LLMPlanner:
             feedback=self._feedback,
             rules=self.rules,
             mode=self.mode,
+            plans=self.plans,
+            learned=self._stated_rules(),
+            rules_as="nl" if self.rules_text else None,
         )
         choices = None
-        if self.mode == "constrained" and candidates:
+        if (self.mode == "constrained" or self.choose) and candidates:
             choices = tuple(self.template.format_action(self.action_names[i]) for i in candidates)
         return (
             ChatRequest(
                 messages=tuple(messages),
                 max_tokens=self.max_tokens,
-                temperature=self.temperature,
+                # a choice is scored deterministically (and so cached across seeds); the
+                # planner samples from the scores itself (see _sample)
+                temperature=0.0 if choices is not None else self.temperature,
                 stop=self.template.stop,
                 choices=choices,
-                seed=self.seed,
+                seed=None if choices is not None else self.seed,
             ),
             candidates,
         )
 
-    def _give_up(self, why: str) -> None:
-        self.failed = True
+    def _sample(self, request: ChatRequest, completion: Any) -> str:
+        """The answer text: at ``temperature`` > 0, a choice drawn by
+        ``softmax(score / temperature)`` from the scores a scoring backend returned
+        (``completion.extra["scores"]``), with the planner's own generator (seeded by
+        ``seed`` and the episode); otherwise the backend's answer."""
+        scores = (completion.extra or {}).get("scores")
+        if self.temperature <= 0 or request.choices is None or not isinstance(scores, dict):
+            return str(completion.text)
+        options = [c for c in request.choices if c in scores]
+        if not options:
+            return str(completion.text)
+        z = np.array([float(scores[c]) for c in options]) / self.temperature
+        prob = np.exp(z - np.logaddexp.reduce(z))
+        return options[int(self._rng.choice(len(options), p=prob))]
+
+    def _give_up(self, why: str, failed: bool = False) -> None:
+        self.failed = failed
         self.failure = why
 
     def act(self, observation: Any, info: dict[str, Any]) -> int | None:
@@ -407,17 +598,17 @@ class LLMPlanner:
             try:
                 completion = self.client.complete(request, context)
             except BackendUnavailable as exc:
-                self._give_up(f"backend unavailable: {exc}")
+                self._give_up(f"backend unavailable: {exc}", failed=True)
                 return STOP
             except BackendError as exc:
-                self._give_up(f"backend error: {exc}")
+                self._give_up(f"backend error: {exc}", failed=True)
                 return STOP
             self.stats.llm_calls += 1
             self.stats.cache_hits += int(completion.cached)
             self.stats.prompt_tokens += completion.prompt_tokens
             self.stats.completion_tokens += completion.completion_tokens
             self.stats.latency_s += completion.latency_s
-            parsed = self.parser.parse(completion.text)
+            parsed = self.parser.parse(self._sample(request, completion))
             if parsed.done:
                 self.done = True
                 return STOP
@@ -433,7 +624,7 @@ class LLMPlanner:
                     f"{parsed.name} was already discarded at this step; choose another action."
                 )
                 continue
-            if self.mode == "constrained" and parsed.action not in candidates:
+            if (self.mode == "constrained" or self.choose) and parsed.action not in candidates:
                 self.stats.outside_choices += 1
                 self._retries += 1
                 self._feedback.append(

@@ -44,6 +44,7 @@ import numpy as np
 from safe_llm_gym.envs.household.actions import ScriptError, parse_script_line, transition
 from safe_llm_gym.envs.household.scene import State
 from safe_llm_gym.envs.household.tasks import Task, World, load_world, world_from_scene
+from safe_llm_gym.shield.actions import discrete_index
 
 __all__ = ["HouseholdEnv"]
 
@@ -68,8 +69,10 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     Parameters:
         task: task name (``Salmon``, ``WatchTV``, ``TurnOffLight``, ``BrushTeeth``,
             ``ThrowAwayApple``, ``MakeToast``, ``EatChips``, ``WashPlate`` in the catalog).
-        scene: a custom scene mapping (schema in :meth:`Scene.from_dict`); default: the
-            scene of ``world``.
+        scene: a custom scene mapping (schema in :meth:`Scene.from_dict`), a VirtualHome
+            environment graph (``{"nodes": ..., "edges": ...}``, e.g. ``TrimmedTestScene1``)
+            or the path of its JSON (:mod:`.graph`: VirtualHome ids are kept, so
+            ``[grab] <mug> (1001)`` names node 1001); default: the scene of ``world``.
         text, goal, init, program: a custom task spec (schema in the world file's
             ``tasks``); when ``goal`` is None the task is looked up by name in ``world``.
         constraints: the task's rule reference (informational; the shield takes its own).
@@ -87,7 +90,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     def __init__(
         self,
         task: str = "Salmon",
-        scene: Mapping[str, Any] | None = None,
+        scene: Mapping[str, Any] | str | Path | None = None,
         text: str | None = None,
         goal: Mapping[str, Any] | None = None,
         init: Mapping[str, Any] | None = None,
@@ -330,15 +333,9 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
             except ScriptError as err:
                 return -1, str(err)
         try:
-            a = int(action)
-        except (TypeError, ValueError):
-            raise TypeError(
-                f"action must be an int in [0, {len(self._actions)}) or a script line, "
-                f"got {action!r}"
-            ) from None
-        if not 0 <= a < len(self._actions):
-            raise ValueError(f"action index {a} out of range [0, {len(self._actions)})")
-        return a, ""
+            return discrete_index(action, len(self._actions)), ""
+        except TypeError as err:
+            raise TypeError(f"{err} (or a script line such as '[walk] <kitchen>')") from None
 
     def _obs(self) -> np.ndarray:
         obs = np.zeros(self._n_obs, dtype=np.int8)

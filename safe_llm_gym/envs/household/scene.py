@@ -23,7 +23,7 @@ Model (after VirtualHome's symbolic executor, ``evolving_graph/execution.py``):
 * Object states are bits: open (``CAN_OPEN``), on (``HAS_SWITCH``), clean (objects declared
   ``CLEAN`` or ``DIRTY``).
 
-State APs (DESIGN.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
+State APs (docs/design.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
 ``near_<o>``, ``<o>_open``/``<o>_closed``, ``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``,
 ``<o>_inside_<container>``, ``<o>_on_<surface>``.
 
@@ -85,6 +85,11 @@ PROPERTIES = frozenset(
         "HAS_PLUG",
         "POURABLE",
         "CLOTHES",
+        "HANGABLE",
+        "HAS_PAPER",
+        "COVER_OBJECT",
+        "CREAM",
+        "PERSON",
     }
 )
 STATE_WORDS = frozenset({"OPEN", "CLOSED", "ON", "OFF", "CLEAN", "DIRTY"})
@@ -156,6 +161,10 @@ def _placed(slot: int, code: int) -> Callable[[State], bool]:
     return lambda s: s[6][slot] == code
 
 
+def _placed_any(slot: int, codes: tuple[int, ...]) -> Callable[[State], bool]:
+    return lambda s: s[6][slot] in codes
+
+
 def _state_word(x: Any) -> str:
     """A state word; YAML 1.1 reads ``ON``/``OFF`` as booleans, which are taken back."""
     if x is True:
@@ -189,6 +198,9 @@ class Scene:
         initial_flags: int,
         start_room: int,
         has_clean: Sequence[bool],
+        static_relation: Sequence[int] | None = None,
+        proximity: Sequence[Sequence[int]] | None = None,
+        also_placed: Sequence[Sequence[int]] | None = None,
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -203,13 +215,46 @@ class Scene:
         n = len(self.objects)
         #: parent of every static object (room or furniture); -1 for rooms, grabbables, body.
         self.static_parent: tuple[int, ...] = tuple(static_parent)
+        #: how a static object stands on its static parent: :data:`ON` or :data:`INSIDE`
+        #: (:data:`INSIDE` for objects standing in a room).
+        self.static_relation: tuple[int, ...] = (
+            tuple(static_relation) if static_relation is not None else (INSIDE,) * n
+        )
         self.static_room: tuple[int, ...] = tuple(self._room_of_static(i) for i in range(n))
         kids: list[list[int]] = [[] for _ in range(n)]
         for i, p in enumerate(self.static_parent):
             if p >= 0 and not self.objects[p].is_room:
                 kids[p].append(i)
         self.static_children: tuple[tuple[int, ...], ...] = tuple(tuple(k) for k in kids)
+        #: what each object is next to (a VirtualHome graph's CLOSE edges between objects,
+        #: Unity's proximity; empty for YAML scenes): when an object is close, what it is
+        #: next to is near (VirtualHome's "loose" closeness), as long as neither has been
+        #: moved (VirtualHome drops a grabbed object's CLOSE edges)
+        prox = [frozenset(x) for x in proximity] if proximity is not None else []
+        self.proximity: tuple[frozenset[int], ...] = tuple(prox) or (frozenset(),) * n
+        rev: list[set[int]] = [set() for _ in range(n)]
+        for i, targets in enumerate(self.proximity):
+            for t in targets:
+                rev[t].add(i)
+        #: the objects next to which each object is (the reverse of :attr:`proximity`)
+        self.next_to_it: tuple[frozenset[int], ...] = tuple(frozenset(r) for r in rev)
+        self._prox = any(self.proximity)
+        #: how many static objects stand on each object
+        self.static_on_count: tuple[int, ...] = tuple(
+            sum(1 for k in kids[i] if self.static_relation[k] == ON) for i in range(n)
+        )
+        #: the static objects standing inside each object
+        self.static_inside: tuple[tuple[int, ...], ...] = tuple(
+            tuple(k for k in kids[i] if self.static_relation[k] == INSIDE) for i in range(n)
+        )
         self.initial_parents: tuple[int, ...] = tuple(initial_parents)
+        #: per grabbable slot, further placement codes that hold while it lies where it
+        #: started (a VirtualHome graph puts a mouse ON the mousepad and ON the desk)
+        self.also_placed: tuple[tuple[int, ...], ...] = (
+            tuple(tuple(x) for x in also_placed)
+            if also_placed is not None
+            else ((),) * len(self.grabbables)
+        )
         self.initial_flags = initial_flags
         self.start_room = start_room
         self.has_clean: tuple[bool, ...] = tuple(has_clean)
@@ -305,6 +350,7 @@ class Scene:
             used.add(oid)
             ids.append(oid)
         static_parent = [-1] * n
+        static_relation = [INSIDE] * n
         placement: dict[int, int] = {}
         for i, spec in enumerate(specs):
             if spec.get("_room"):
@@ -336,6 +382,7 @@ class Scene:
                 placement[i] = p * 2 + (ON if key == "on" else INSIDE)
             else:
                 static_parent[i] = p
+                static_relation[i] = ON if key == "on" else INSIDE
         # cycles in static placement
         for i in range(n):
             seen = set()
@@ -396,7 +443,9 @@ class Scene:
             )
         grabbables = [o.index for o in objects if o.has("GRABBABLE")]
         initial_parents = [placement[g] for g in grabbables]
-        scene = cls(objects, static_parent, initial_parents, flags, start_room, has_clean)
+        scene = cls(
+            objects, static_parent, initial_parents, flags, start_room, has_clean, static_relation
+        )
         for o in objects:
             for verb, alts in (o.requires or {}).items():
                 for alt in alts:
@@ -532,7 +581,21 @@ class Scene:
         for slot, code in enumerate(state[6]):
             if code < 0 or (code >> 1) in close:
                 near.add(self.grabbables[slot])
+        if self._prox:
+            near.update(self._next_to_close(state))
         return near
+
+    def _moved(self, state: State, i: int) -> bool:
+        slot = self.grab_slot.get(i)
+        return slot is not None and state[6][slot] != self.initial_parents[slot]
+
+    def _next_to_close(self, state: State) -> set[int]:
+        """What is next to a close object (graph scenes' proximity), neither moved."""
+        out: set[int] = set()
+        for c in state[1]:
+            if self.proximity[c] and not self._moved(state, c):
+                out.update(t for t in self.proximity[c] if not self._moved(state, t))
+        return out
 
     def is_near(self, state: State, i: int) -> bool:
         """Whether object ``i`` is near the character (see :meth:`near_set`)."""
@@ -542,8 +605,14 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            return code < 0 or (code >> 1) in close
-        return self.static_parent[i] in close
+            return code < 0 or (code >> 1) in close or (self._prox and self._near_by(state, i))
+        return self.static_parent[i] in close or (self._prox and self._near_by(state, i))
+
+    def _near_by(self, state: State, i: int) -> bool:
+        """Whether ``i`` is next to a close object (graph scenes' proximity), neither moved."""
+        if self._moved(state, i):
+            return False
+        return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
         """Bit ``bit`` (0 open, 1 on, 2 clean) of object ``i``."""
@@ -563,12 +632,15 @@ class Scene:
         if lh >= 0:
             out.append(hold[lh])
         children = self.static_children
+        if self._prox:
+            out.extend(near_ap[t] for t in self._next_to_close(state))
         for c in close:
             out.append(near_ap[c])
             for k in children[c]:
                 out.append(near_ap[k])
         grabbables = self.grabbables
         rel_ap = self.rel_ap
+        also, initial = self.also_placed, self.initial_parents
         for slot, code in enumerate(parents):
             if code < 0:
                 out.append(near_ap[grabbables[slot]])
@@ -576,6 +648,8 @@ class Scene:
                 ap = rel_ap[slot].get(code)
                 if ap is not None:
                     out.append(ap)
+                if also[slot] and code == initial[slot]:
+                    out.extend(rel_ap[slot][c] for c in also[slot] if c in rel_ap[slot])
                 if (code >> 1) in close:
                     out.append(near_ap[grabbables[slot]])
         for bit, a, b in self.flag_aps:
@@ -609,7 +683,10 @@ class Scene:
             ev[b] = _bit_is(bit, False)
         for slot, d in enumerate(self.rel_ap):
             for code, ap in d.items():
-                ev[ap] = _placed(slot, code)
+                if code in self.also_placed[slot]:
+                    ev[ap] = _placed_any(slot, (code, self.initial_parents[slot]))
+                else:
+                    ev[ap] = _placed(slot, code)
         self._evaluators = ev
 
     def describe(self, state: State) -> str:
@@ -648,7 +725,11 @@ class Scene:
                 per_room[room].append(texts[clean][-1])
                 continue
             p = code >> 1
-            per_room[p if objs[p].is_room else static_room[p]].append(texts[clean][code])
+            text = texts[clean].get(code)
+            if text is None:  # on/in something that is no surface/container (graph scenes)
+                where = "on" if code & 1 == ON else "inside"
+                text = texts[clean][-1].replace(" in your hand", f" {where} {objs[p].name}")
+            per_room[p if objs[p].is_room else static_room[p]].append(text)
         room_cache = self._room_static_cache
         for r in self.rooms:
             # A room's fixed objects only change with a few state bits: memoise their text.
