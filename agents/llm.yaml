@@ -9,6 +9,9 @@
 # tasks, never the benchmark's), and SayCan-style choice (choose: true, choice_method: score):
 # every listed action is scored by its mean token log-probability and the best is taken;
 # the episode seed draws the example plans among equally similar ones, so seeds differ.
+# The openai agents speak /v1/chat/completions (instruction-tuned models); a base model behind
+# an OpenAI-compatible server plans as it does locally with `--backend-option
+# endpoint=completions` (the same plain-text prompt and stop strings as the llama_cpp backend).
 agents:
   gemma-supervised:
     type: llm
@@ -130,11 +133,14 @@ agents:
     max_tokens: 32
   openai-constrained:
     type: llm
-    description: OpenAI-compatible server choosing from a JSON-schema enum of allowed actions.
+    description: >-
+      OpenAI-compatible server choosing among the allowed actions; how the choice is
+      constrained (JSON schema, JSON object + schema, GBNF grammar, guided_choice, or free
+      text parsed) is negotiated with the server and recorded in the call log.
     mode: constrained
     shield_mode: feedback
     prompt: household
-    backend: {kind: openai, choice_method: json_schema, cache: true}
+    backend: {kind: openai, choice_method: auto, cache: true}
     max_retries: 5
     max_tokens: 48
   random:
