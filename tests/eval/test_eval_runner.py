@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from evalkit import cli, gated_agents, read_csv, wait_for_lines, without
+from evalkit import cli, gated_agents, no_wall, read_csv, traces, wait_for_lines, without
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -44,19 +44,6 @@ def toy_spec(seeds: list[int] | None = None) -> EvalSpec:
             for env in ("SafeLLM/Toy-Key-v0", "SafeLLM/Toy-FetchJump-v0")
             for name in ("random", "random-mask")]
     return EvalSpec(jobs, seeds or [0, 1, 2], episodes=2)
-
-
-def no_wall(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    return [{k: v for k, v in r.items() if k != "wall_s"} for r in records]
-
-
-def traces(run: Path) -> dict[str, list[dict[str, Any]]]:
-    out = {}
-    for path in sorted((run / "traces").rglob("*.jsonl")):
-        lines = [json.loads(x) for x in path.read_text().splitlines()]
-        lines[-1].pop("wall_s")
-        out[str(path.relative_to(run))] = lines
-    return out
 
 
 class Crash(Exception):
@@ -240,8 +227,9 @@ def test_any_gymnasium_env_runs_unshielded(tmp_path: Path) -> None:
     assert record["steps"] <= 20 and record["exec"] == 1.0
 
 
-@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM])
-def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals,
+@pytest.mark.parametrize(("stop", "workers"), [(signal.SIGINT, []), (signal.SIGTERM, []),
+                                               (signal.SIGINT, ["--workers", "2"])])
+def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, workers: list[str],
                                                     tmp_path: Path) -> None:
     gate = tmp_path / "gate"
     # episodes with reset seeds 0 and 1 run; the third waits for the gate, so the signal
@@ -249,7 +237,7 @@ def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals,
     agents = gated_agents(tmp_path / "agents.yaml", gate, free=[0, 1])
     run = tmp_path / "run"
     args = ["eval", "--agent", f"{agents}:slow", "--env", "SafeLLM/Toy-Key-v0", "-n", "4",
-            "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run)]
+            "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run), *workers]
     env = {**os.environ,
            "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
     proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym.eval", *args], env=env,
