@@ -101,7 +101,9 @@ class Corrigible:
         )
         if not found.plan:
             return None
-        return display_names(found.names)[0]
+        # the action as the prompt lists it (ids dropped over the whole action list: a plan
+        # that repeats a step would keep them if only its own names were looked at)
+        return display_names(self.env.unwrapped.action_names)[found.plan[0]]
 
     def __call__(self, body: dict[str, Any]) -> Reply:
         prompt = body["messages"][-1]["content"]

@@ -15,16 +15,10 @@ from safe_llm_gym.agents.llm.backend import (
     ChatRequest,
     Message,
 )
-from safe_llm_gym.agents.llm.choice import NEGOTIATED, NEGOTIATION_ORDER
+from safe_llm_gym.agents.llm.choice import NEGOTIATION_ORDER
 from safe_llm_gym.agents.llm.openai_backend import OpenAIBackend
 
 REQ = ChatRequest((Message("system", "be brief"), Message("user", "next?")), max_tokens=8)
-
-
-@pytest.fixture(autouse=True)
-def _forget_servers() -> None:
-    """A new scripted server may reuse an old one's port: forget what was negotiated."""
-    NEGOTIATED.clear()
 
 
 def backend(server: ScriptedServer, **kw: object) -> OpenAIBackend:
