@@ -16,3 +16,12 @@ def chat_server() -> Iterator[ScriptedServer]:
         yield server
     finally:
         stop()
+
+
+@pytest.fixture(autouse=True)
+def _forget_negotiated_servers() -> None:
+    """A scripted server started by a test may reuse an earlier server's port: forget what
+    the OpenAI backend negotiated with whatever listened there before."""
+    from safe_llm_gym.agents.llm.choice import NEGOTIATED
+
+    NEGOTIATED.clear()
