@@ -22,6 +22,7 @@ Example:
 
 from __future__ import annotations
 
+import atexit
 import os
 import threading
 import time
@@ -396,6 +397,22 @@ def _log_softmax(logits: np.ndarray) -> np.ndarray:
 
 
 _SCORERS: dict[tuple[int, int, int], Any] = {}
+
+
+@atexit.register
+def _close_all() -> None:
+    """Free the scoring contexts, then the models, while llama.cpp is still loaded (left to
+    the garbage collector at interpreter exit they are freed after llama.cpp's bindings are
+    gone, and each prints an ignored TypeError)."""
+    with _MODELS_LOCK:
+        for scorer in _SCORERS.values():
+            scorer.close()
+        _SCORERS.clear()
+        for llm in _MODELS.values():
+            close = getattr(llm, "close", None)
+            if callable(close):
+                close()
+        _MODELS.clear()
 
 
 def _scorer_for(llm: Any, n_ctx: int, n_threads: int) -> Any:

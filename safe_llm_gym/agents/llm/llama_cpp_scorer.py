@@ -64,6 +64,11 @@ class ContinuationScorer:
         self._cached: list[int] = []
         self.decodes = 0
 
+    def close(self) -> None:
+        """Free the scoring context and its batch (the model stays loaded)."""
+        self._batch.close()
+        self._ctx.close()
+
     # ------------------------------------------------------------------ batch filling
     def _fill(self, items: Sequence[tuple[int, int, int | Sequence[int], bool]]) -> None:
         """Put ``(token, position, sequence(s), wants_logits)`` items in the batch."""
