@@ -392,10 +392,6 @@ class LlamaCppBackend:
         )
 
 
-def _log_softmax(logits: np.ndarray) -> np.ndarray:
-    return logits - np.logaddexp.reduce(logits)
-
-
 _SCORERS: dict[tuple[int, int, int], Any] = {}
 
 
