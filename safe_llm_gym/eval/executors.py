@@ -414,6 +414,8 @@ class RayExecutor(_Base):
         :meth:`close`).
     :param workers: actors (one CPU each); default: the cluster's CPUs.
     :param max_attempts: as :class:`ProcessExecutor`'s.
+    :param queue_depth: episodes queued on each actor at a time (default 2: the actor starts
+        the next while this process writes the last one's files; 1: strictly one each).
 
     On a cluster every node needs ``safe_llm_gym`` installed (and the agents' models); the
     run folder stays on this machine: the actors send their traces and calls back.
@@ -422,11 +424,14 @@ class RayExecutor(_Base):
     name = "ray"
 
     def __init__(self, address: str | None = None, workers: int | None = None, *,
-                 max_attempts: int = 3) -> None:
+                 max_attempts: int = 3, queue_depth: int = 2) -> None:
         if workers is not None and int(workers) < 1:
             raise ValueError(f"workers must be >= 1, got {workers}")
         if int(max_attempts) < 1:
             raise ValueError(f"max_attempts must be >= 1, got {max_attempts}")
+        if int(queue_depth) < 1:
+            raise ValueError(f"queue_depth must be >= 1, got {queue_depth}")
+        self.queue_depth = int(queue_depth)
         self.address = address
         self.workers = int(workers) if workers is not None else 0
         self.max_attempts = int(max_attempts)
@@ -460,46 +465,62 @@ class RayExecutor(_Base):
         return self
 
     def run(self, tasks: Sequence[EpisodeTask]) -> Iterator[EpisodeOutcome]:
-        """Submit the tasks to the actors, one at a time each; yield outcomes as they end."""
+        """Submit the tasks to the actors, ``queue_depth`` at a time each (an actor runs its
+        tasks in order, so the next one starts while this process is still taking in the
+        last one's outcome); yield outcomes as they end.
+
+        An actor that dies takes the episodes queued on it along: each goes back to the
+        front of the queue (none of them had finished, so none runs twice).
+        """
         ray = import_ray()
         from ray.exceptions import RayActorError
 
         self.start()
         pending = collections.deque(tasks)
         attempts: collections.Counter[str] = collections.Counter()
-        idle = list(self._actors)
+        queued: dict[Any, int] = {actor: 0 for actor in self._actors}
+        last_arrival: dict[Any, float] = {}
         busy: dict[Any, tuple[Any, EpisodeTask, float]] = {}
         try:
             while pending or busy:
-                while pending and idle:
-                    actor, task = idle.pop(), pending.popleft()
-                    attempts[task.key] += 1
-                    busy[actor.run.remote(task)] = (actor, task, time.perf_counter())
+                for actor in list(queued):
+                    while pending and queued[actor] < self.queue_depth:
+                        task = pending.popleft()
+                        attempts[task.key] += 1
+                        queued[actor] += 1
+                        busy[actor.run.remote(task)] = (actor, task, time.perf_counter())
                 done, _ = ray.wait(list(busy), num_returns=1)
                 for ref in done:
                     actor, task, sent = busy.pop(ref)
                     try:
                         message = ray.get(ref)
                     except RayActorError:
-                        self._actors.remove(actor)
+                        if actor in queued:
+                            del queued[actor]
+                            self._actors.remove(actor)
+                            replacement = self._new_actor()
+                            self._actors.append(replacement)
+                            queued[replacement] = 0
                         if attempts[task.key] >= self.max_attempts:
                             raise WorkerLost(
-                                f"episode {task.key} was started {attempts[task.key]} times "
-                                "and each time its Ray actor died; it is left unfinished -- "
+                                f"episode {task.key} was sent to a Ray actor "
+                                f"{attempts[task.key]} times and each time the actor died; "
+                                "it is left unfinished -- "
                                 "rerun with --resume once the cause is fixed") from None
                         pending.appendleft(task)
-                        replacement = self._new_actor()
-                        self._actors.append(replacement)
-                        idle.append(replacement)
                         continue
-                    idle.append(actor)
+                    queued[actor] -= 1
                     if message[0] == "error":
                         _raise_remote(message[1], message[2], "ray actor")
                     outcome: EpisodeOutcome = message[1]
-                    outcome.roundtrip_s = time.perf_counter() - sent
+                    arrived = time.perf_counter()
+                    # the actor could start this task once it had sent the one before
+                    start = max(sent, last_arrival.get(actor, sent))
+                    last_arrival[actor] = arrived
+                    outcome.roundtrip_s = arrived - start
                     yield outcome
         finally:
-            for actor, _, _ in busy.values():  # abandoned episodes: stop their actors
+            for actor in {actor for actor, _, _ in busy.values()}:  # abandoned: stop them
                 ray.kill(actor, no_restart=True)
                 if actor in self._actors:
                     self._actors.remove(actor)
