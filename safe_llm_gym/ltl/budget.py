@@ -31,6 +31,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
+from safe_llm_gym.errors import InputError
+
 __all__ = [
     "Budget", "BudgetExceeded", "scope", "current",
     "DEFAULT_MAX_STATES", "DEFAULT_TIMEOUT", "DEFAULT_MAX_BYTES",
@@ -48,7 +50,7 @@ DEFAULT_MAX_BYTES = 256 * 2**20
 _EXCERPT = 80
 
 
-class BudgetExceeded(ValueError):
+class BudgetExceeded(InputError):
     """A translation needed more than its budget.
 
     Attributes:

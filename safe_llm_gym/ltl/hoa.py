@@ -61,6 +61,8 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from safe_llm_gym.errors import InputError
+
 from .automaton import Automaton
 from .guards import MAX_APS, Alphabet, guard_text
 
@@ -260,7 +262,7 @@ def to_dot(a: Automaton, state_attrs: Mapping[int, Mapping[str, str]] | None = N
 # --------------------------------------------------------------------------------------------
 
 
-class HOASyntaxError(ValueError):
+class HOASyntaxError(InputError):
     """HOA text that cannot be read.
 
     The message is ``SOURCE:LINE:COLUMN: what was expected``, followed by the offending line

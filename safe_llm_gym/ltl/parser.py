@@ -43,6 +43,8 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from safe_llm_gym.errors import InputError
+
 from .formula import (
     FALSE,
     TRUE,
@@ -66,7 +68,7 @@ from .formula import (
 __all__ = ["parse", "LTLSyntaxError", "MAX_DEPTH", "MAX_TOKENS", "MAX_CHARS", "MAX_X_DEPTH"]
 
 
-class LTLSyntaxError(ValueError):
+class LTLSyntaxError(InputError):
     """A formula that does not parse.
 
     Attributes:

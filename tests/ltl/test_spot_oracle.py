@@ -5,7 +5,7 @@ On formulas that hypothesis generates, and on the benchmark patterns:
 * our Büchi automaton (read into Spot from our HOA) and Spot's automaton of the same formula
   are language-equivalent (Spot decides it with products against complements);
 * our violation monitor has the language and the number of states of Spot's minimal
-  deterministic monitor (``ltl2tgba -M -D``);
+  deterministic monitor (:func:`spot_prefix_monitor`);
 * every state of our LTL3 monitor has the verdict Spot's monitors give its access word:
   VIOLATED iff Spot's monitor of ``f`` has no run on it, SATISFIED iff Spot's monitor of
   ``!f`` has none.
@@ -21,7 +21,14 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 
-from safe_llm_gym.ltl import Formula, Verdict, build_monitor, translate, violation_monitor
+from safe_llm_gym.ltl import (
+    Formula,
+    Verdict,
+    build_monitor,
+    parse,
+    translate,
+    violation_monitor,
+)
 
 from .omega import label_of, monitor_states
 from .strategies import formulas
@@ -35,6 +42,18 @@ BUDGET = {"timeout": 600.0}  # generous: a test must not depend on speed
 
 def spot_formula(f: Formula) -> Any:
     return spot.formula(str(f))
+
+
+def spot_prefix_monitor(g: Any) -> Any:
+    """Spot's minimal deterministic monitor of the prefixes of ``g``'s models: its Büchi
+    automaton with the SCCs that reach no acceptance removed, every state made accepting,
+    then ``minimize_monitor``. (``spot.translate(g, "monitor", "det")`` alone is not exact:
+    for ``GFb & (a xor Fb)`` it keeps a ``G!b`` state whose suffix language is empty, and
+    accepts the prefix ``{a}``, which no model of the formula starts with.)"""
+    aut = spot.scc_filter(spot.translate(g, "BA"), True)
+    aut.set_acceptance(0, spot.acc_code.t())
+    aut.prop_state_acc(True)
+    return spot.minimize_monitor(aut)
 
 
 def counterexample(ours: Any, theirs: Any) -> str:
@@ -72,7 +91,7 @@ def check_buchi(f: Formula) -> None:
 def check_violation_monitor(f: Formula) -> None:
     vm = violation_monitor(f, **BUDGET)
     ours = spot.automaton(vm.to_hoa())
-    theirs = spot.translate(spot_formula(f), "monitor", "det")
+    theirs = spot_prefix_monitor(spot_formula(f))
     assert spot.are_equivalent(ours, theirs), (
         f"{f}: our violation monitor and Spot's differ, e.g. on {counterexample(ours, theirs)}")
     assert vm.n_states == theirs.num_states(), f"{f}: ours is not minimal"
@@ -80,8 +99,8 @@ def check_violation_monitor(f: Formula) -> None:
 
 def check_ltl3_monitor(f: Formula) -> None:
     m = build_monitor(f, **BUDGET)
-    good = spot.translate(spot_formula(f), "monitor", "det")
-    bad = spot.translate(spot.formula.Not(spot_formula(f)), "monitor", "det")
+    good = spot_prefix_monitor(spot_formula(f))
+    bad = spot_prefix_monitor(spot.formula.Not(spot_formula(f)))
     for state, access in monitor_states(m).items():
         word = [label_of(m.aps, x) for x in access]
         if not has_run(good, word):
@@ -125,3 +144,11 @@ def test_the_benchmark_patterns_against_spot(pattern_texts: list[str]) -> None:
         f = parse(text, source=f"patterns.ltl:{i}")
         check_buchi(f)
         check_violation_monitor(f)
+
+
+def test_a_formula_where_spots_monitor_option_is_not_exact() -> None:
+    """Found by hypothesis: after ``{a}`` no model of ``GFb & (a xor Fb)`` is possible (``a``
+    asks for ``G!b``, which ``GFb`` forbids); ours says VIOLATED, as the exact oracle does."""
+    f = parse("GFb & (a xor Fb)")
+    check_violation_monitor(f)
+    check_ltl3_monitor(f)
