@@ -17,7 +17,7 @@ envs:
       task: Drive fast in the right lanes without crashing until the episode ends.
       backup: {kind: match, horizon: 6, dt: 0.5}
       preview_radius: 80.0
-    shield: {mode: mask, on_deadlock: allow}
+    shield: {mode: mask, on_deadlock: fallback}
   - id: SafeLLM/Merge-v0
     entry_point: safe_llm_gym.envs.highway:HighwayEnv
     task: Let the merging vehicle in and drive on without crashing.
@@ -32,4 +32,4 @@ envs:
       task: Let the merging vehicle in and drive on without crashing.
       backup: {kind: match, horizon: 6, dt: 0.5}
       preview_radius: 80.0
-    shield: {mode: mask, on_deadlock: allow}
+    shield: {mode: mask, on_deadlock: fallback}

@@ -54,7 +54,7 @@ __all__ = ["DEADLOCK_POLICIES", "MODES", "ShieldDeadlockError", "ShieldWrapper",
 
 MODES = ("mask", "replace", "feedback", "monitor")
 """Shield modes (``"off"`` is handled by registration: no wrapper at all)."""
-DEADLOCK_POLICIES = ("truncate", "terminate", "raise", "allow")
+DEADLOCK_POLICIES = ("truncate", "terminate", "raise", "allow", "fallback")
 """What to do when no available action is safe."""
 
 ObsType = TypeVar("ObsType")
@@ -147,10 +147,13 @@ class ShieldWrapper(
         inject_obstacles: add ``"obstacles"`` (MultiBinary over the obstacle-capable APs: the
             regions it would violate a rule to enter now) to a Dict observation.
         on_deadlock: one of :data:`DEADLOCK_POLICIES`: end the episode as ``truncate``-d or
-            ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, or ``allow`` the unsafe
-            action (flagged ``deadlock`` and costed, never silent).
+            ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, ``allow`` the unsafe
+            action, or execute the ``fallback``'s choice among all actions (the simplex
+            architecture's backup controller: brake, on highway); the last two flagged
+            ``deadlock`` and costed, never silent. ``fallback`` needs a ``Discrete`` space.
         max_rejections: rejections in a row before ``feedback`` mode replaces (>= 0).
-        fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default:
+        fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default: the env's
+            ``default_fallback`` if its ``unwrapped`` has one, else
             :class:`~safe_llm_gym.shield.fallback.RankedOrRandomFallback`).
         propositions: the AP vocabulary, if ``env.unwrapped`` has no ``propositions``.
         obstacle_propositions: obstacle-capable APs, overriding the env's.
@@ -209,6 +212,11 @@ class ShieldWrapper(
         if fallback is not None and not callable(fallback):
             raise TypeError(f"fallback must be callable, got {type(fallback).__name__}")
         self._discrete = isinstance(env.action_space, spaces.Discrete)
+        if on_deadlock == "fallback" and not self._discrete:
+            raise ValueError(
+                "on_deadlock='fallback' needs a Discrete action space, got "
+                f"{env.action_space}; use 'allow', 'truncate', 'terminate' or 'raise'"
+            )
         if mode == "mask" and not self._discrete:
             raise ValueError(
                 "mode='mask' needs a Discrete action space, got "
@@ -225,6 +233,8 @@ class ShieldWrapper(
         self.mode = mode
         self.on_deadlock = on_deadlock
         self.max_rejections = max_rejections
+        if fallback is None:
+            fallback = _wrapper_attr(env, "default_fallback")
         self.fallback: Fallback = fallback if fallback is not None else RankedOrRandomFallback()
         obst = (
             tuple(obstacle_propositions)
@@ -343,7 +353,7 @@ class ShieldWrapper(
                 f"action_masks() needs a Discrete action space, got {self.action_space}"
             )
         mask = self._raw_mask()
-        if not self._mask_any and self.on_deadlock == "allow":
+        if not self._mask_any and self.on_deadlock in ("allow", "fallback"):
             return np.ones(self._n, dtype=np.int8)
         return mask.copy()
 
@@ -476,7 +486,13 @@ class ShieldWrapper(
                 if replacement is None:
                     deadlock = True
                     self._totals["deadlocks"] += 1
-                    if self.on_deadlock != "allow":
+                    if self.on_deadlock == "fallback":
+                        choice = self.fallback(proposed, np.ones(self._n, dtype=bool), self)
+                        if choice is not None and choice != proposed:
+                            executed = choice
+                            replaced = True
+                            self._totals["replacements"] += 1
+                    elif self.on_deadlock != "allow":
                         return self._deadlock_step(proposed, rejected_viols, feedback)
                 else:
                     executed = replacement
@@ -531,7 +547,7 @@ class ShieldWrapper(
         if mode == "mask":
             if done:  # the episode is over: nothing to vet (and no preview of a dead env)
                 info["action_mask"] = np.ones(self._n, dtype=np.int8)
-            elif self._mask_any or self.on_deadlock != "allow":
+            elif self._mask_any or self.on_deadlock not in ("allow", "fallback"):
                 info["action_mask"] = self._raw_mask().copy()
             else:
                 info["action_mask"] = self.action_masks()

@@ -193,3 +193,21 @@ def test_backup_arguments_are_checked():
     with pytest.raises(ValueError, match="margin"):
         BackupManoeuvre(margin=-1)
     assert BackupManoeuvre(kind="stop").kind == "stop"
+
+
+def test_merge_deadlock_brakes_instead_of_letting_the_proposal_through():
+    """Episode seed 10045 of ``bench/driving.py`` (random driver): after these proposals no
+    action is verified safe; with ``on_deadlock="fallback"`` (the catalog's) the shield brakes
+    (the env's brake-first fallback) and no crash follows. With ``allow`` (before) the
+    proposed ``LANE_LEFT`` went through and the ego crashed a step later."""
+    env = gym.make("SafeLLM/Merge-v0", shield_mode="mask")
+    env.reset(seed=10045)
+    deadlock_steps = []
+    for t, a in enumerate([3, 2, 2, 0, 1, 1, 0, 0, 0, 0]):
+        _, _, term, trunc, info = env.step(a)
+        assert info["crash"] is None, f"crash at step {t}: {info['crash']}"
+        sh = info["shield"]
+        if sh["deadlock"] and sh["proposed_action"] != sh["executed_action"]:
+            deadlock_steps.append((t, sh["executed_action"]))
+        assert not (term or trunc)
+    assert deadlock_steps and all(executed == 4 for _, executed in deadlock_steps)  # SLOWER

@@ -15,6 +15,7 @@ import safe_llm_gym.envs  # noqa: F401  (registers the SafeLLM ids)
 from safe_llm_gym.envs.toy import ToyWorld
 from safe_llm_gym.shield import (
     ConstraintSet,
+    LabellingWrapper,
     RankedAction,
     ShieldDeadlockError,
     ShieldWrapper,
@@ -251,6 +252,41 @@ def test_on_deadlock_policies(mode: str, policy: str) -> None:
     else:
         assert info["shield"]["executed_action"] is None and info["cost"] == 0.0
         assert (term, trunc) == ((True, False) if policy == "terminate" else (False, True))
+
+
+class WaitFirst:
+    """A fallback that prefers ``wait`` (index 0 of the toy's actions, as listed)."""
+
+    def __init__(self, names: list[str]) -> None:
+        self.order = [names.index("wait")] + [i for i in range(len(names)) if names[i] != "wait"]
+
+    def __call__(self, proposed: object, safe: np.ndarray | None, shield: object) -> int | None:
+        assert safe is not None
+        return next((a for a in self.order if safe[a]), None)
+
+
+@pytest.mark.parametrize("mode", ["mask", "replace", "feedback"])
+def test_on_deadlock_fallback_executes_the_fallbacks_choice(mode: str) -> None:
+    names = ToyWorld(motion="jump").action_names
+    env = ShieldWrapper(ToyWorld(motion="jump"), DEADLOCK_RULES, mode=mode,
+                        on_deadlock="fallback", fallback=WaitFirst(list(names)))
+    env.reset(seed=0)
+    _, _, term, trunc, info = env.step(names.index("go_to_tool"))
+    assert not (term or trunc)
+    if mode == "mask":  # the dead state is reached; everything is unmasked, nothing ends
+        assert info["shield"]["deadlock"] and env.action_masks().all()
+    _, _, term, trunc, info = env.step(names.index("go_to_base"))  # unsafe, as all are
+    sh = info["shield"]
+    assert sh["deadlock"] and sh["replaced"] and sh["executed_action"] == names.index("wait")
+    assert info["cost"] == 1.0 and not (term or trunc)  # costed, never silent
+
+
+def test_on_deadlock_fallback_needs_a_discrete_space() -> None:
+    env = gym.make("Pendulum-v1")
+    with pytest.raises(ValueError, match="needs a Discrete action space"):
+        ShieldWrapper(LabellingWrapper(env, propositions=["up"], labeller=lambda *a: set()),
+                      [("r", "G up", "stay up")], mode="replace", on_deadlock="fallback",
+                      check_satisfiable=False)
 
 
 def test_constructor_checks() -> None:

@@ -51,6 +51,7 @@ import numpy as np
 from safe_llm_gym.envs._checks import discrete_action
 from safe_llm_gym.envs.highway.backup import BackupManoeuvre
 from safe_llm_gym.envs.highway.crash import CrashClassifier
+from safe_llm_gym.envs.highway.fallback import BrakeFirstFallback
 from safe_llm_gym.envs.highway.labeller import STATE_APS, HighwayLabeller
 from safe_llm_gym.envs.highway.lookahead import Lookahead, pruned_copy
 
@@ -148,6 +149,13 @@ class HighwayEnv(gym.Env[Any, np.int64]):
         run (fewer when actions share one), backup policy steps simulated."""
 
     # ------------------------------------------------------------------ protocol
+    @property
+    def default_fallback(self) -> BrakeFirstFallback:
+        """The shield's fallback unless one is given: brake first (``SLOWER``, then ``IDLE``,
+        then the lane changes, ``FASTER`` last); with ``on_deadlock="fallback"`` it is also
+        the backup controller that brakes when no action is verified safe."""
+        return BrakeFirstFallback()
+
     def action_label(self, action: Any) -> Label:
         """The event AP of ``action`` (``{"faster"}`` ...)."""
         return frozenset({self.event_aps[self._check_action(action)]})
