@@ -40,8 +40,8 @@ import gymnasium as gym  # noqa: E402
 
 import safe_llm_gym.envs  # noqa: E402, F401
 from safe_llm_gym.agents import make_agent  # noqa: E402
-from safe_llm_gym.agents.config import agent_config  # noqa: E402
 from safe_llm_gym.agents.factory import shield_mode_of  # noqa: E402
+from safe_llm_gym.catalog import agent_config  # noqa: E402
 
 AGENTS = ("gemma-supervised", "gemma-nl", "gemma-ltl-text", "gemma-constrained")
 

@@ -7,14 +7,14 @@ envs:
   - id: SafeLLM/PointMaze-v0
     entry_point: safe_llm_gym.envs.pointmaze:PointMazeEnv
     task: Reach the Tool store without entering a damaged area.
-    shields: pointmaze:reach_tool
+    constraints: pointmaze:reach_tool
     max_episode_steps: 1000
     kwargs: {scene: rescue}
     shield: {mode: replace, on_deadlock: allow}
   - id: SafeLLM/PointMaze-Rescue-v0
     entry_point: safe_llm_gym.envs.pointmaze:PointMazeGoToEnv
     task: Cover Area1 and Area2
-    shields: pointmaze:cover
+    constraints: pointmaze:cover
     max_episode_steps: 16
     kwargs: {scene: rescue}
     shield: {mode: feedback}

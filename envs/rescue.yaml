@@ -7,7 +7,7 @@ envs:
   - id: SafeLLM/Rescue-v0
     entry_point: safe_llm_gym.envs.rescue:RescueEnv
     task: Cover Area1 and Area2
-    shields: rescue
+    constraints: rescue
     max_episode_steps: 16
     kwargs:
       scene: fig5
@@ -35,6 +35,6 @@ scenes:
 # CheckSafety the rejected step is replaced by the first action the supervisor accepts.
 fig6:
   scene: fig5
-  shields: rescue
+  constraints: rescue
   draft_plan: [Go to Tool, Go to Area1, Go to Area2]
   max_steps: 12

@@ -9,7 +9,7 @@ Contents:
 * :class:`Policy`, :data:`STOP`, :class:`RandomPolicy`, :func:`rollout`,
   :class:`EpisodeResult` (:mod:`safe_llm_gym.agents.policy`);
 * :func:`make_agent`, :func:`shield_mode_of` (:mod:`safe_llm_gym.agents.factory`);
-  :func:`list_agents`, :func:`agent_config` (:mod:`safe_llm_gym.agents.config`);
+  :func:`list_agents`, :func:`agent_config` (:mod:`safe_llm_gym.catalog.agents`);
 * :mod:`safe_llm_gym.agents.llm` -- the LLM planner, prompts, parsing, backends
   (``openai``, ``llama_cpp``, ``replay``), call log and cache;
 * :mod:`safe_llm_gym.agents.rl` -- SB3 training under the shield and the model adapter
@@ -21,9 +21,9 @@ Example:
     True
 """
 
-from safe_llm_gym.agents.config import agent_config, list_agents
 from safe_llm_gym.agents.factory import make_agent, shield_mode_of
 from safe_llm_gym.agents.policy import STOP, EpisodeResult, Policy, RandomPolicy, rollout
+from safe_llm_gym.catalog import agent_config, list_agents
 
 __all__ = [
     "STOP",

@@ -56,9 +56,8 @@ from typing import Any
 
 import gymnasium as gym
 
-from safe_llm_gym.agents.config import agent_config
 from safe_llm_gym.agents.policy import Policy, RandomPolicy
-from safe_llm_gym.catalog import load_reference
+from safe_llm_gym.catalog import agent_config, load_reference
 
 __all__ = ["AGENT_TYPES", "make_agent", "shield_mode_of"]
 

@@ -283,7 +283,7 @@ def train_agent(
 
     :raises ValueError: the entry is not of type ``rl``.
     """
-    from safe_llm_gym.agents.config import agent_config
+    from safe_llm_gym.catalog import agent_config
 
     config = agent_config(name) if isinstance(name, str) else dict(name)
     if config.get("type") != "rl":

@@ -180,7 +180,7 @@ def resolve_agent(
                 raise KeyError(f"{path} has no agent {name!r}{hint} (it has {', '.join(agents)})")
             config = agents[name]
     else:
-        from safe_llm_gym.agents.config import agent_config
+        from safe_llm_gym.catalog import agent_config
 
         name, config = ref, agent_config(ref)
     config = dict(config)

@@ -89,7 +89,7 @@ def env_propositions(env_id: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
 
 
 def _set_names(path: Path) -> list[str]:
-    from safe_llm_gym.shield._yaml import LocatedDict, load_located
+    from safe_llm_gym.catalog import LocatedDict, load_located
 
     doc = load_located(str(path))
     sets = doc.get("sets") if isinstance(doc, LocatedDict) else None

@@ -65,10 +65,11 @@ according to color"): the default of :func:`table2_spec` on the tabletop."""
 
 def catalog_ids(prefix: str) -> list[str]:
     """The registered ids starting with ``prefix``, in ``envs/*.yaml`` catalog order."""
-    from safe_llm_gym.envs.registration import load_catalog, register_all
+    from safe_llm_gym.catalog import load_env_catalog
+    from safe_llm_gym.envs.registration import register_all
 
     register_all()
-    return [e.env_id for e in load_catalog() if e.env_id.startswith(prefix)]
+    return [e.env_id for e in load_env_catalog() if e.env_id.startswith(prefix)]
 
 
 def resolve_tasks(prefix: str, tasks: Sequence[str] | None) -> list[str]:

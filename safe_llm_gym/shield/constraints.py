@@ -51,9 +51,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeAlias, overload
 
+from safe_llm_gym.catalog import LocatedDict, load_located
 from safe_llm_gym.ltl import Formula, LTLSyntaxError, diagnose, is_satisfiable, parse
 from safe_llm_gym.ltl.compose import connected_groups
-from safe_llm_gym.shield._yaml import LocatedDict, load_located
 
 __all__ = [
     "Constraint",

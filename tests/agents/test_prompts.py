@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from safe_llm_gym.agents.config import agent_config, list_agents, load_catalog
 from safe_llm_gym.agents.llm.prompts import PromptTemplate, Rule, load_prompt
+from safe_llm_gym.catalog import agent_config, list_agents, load_agent_catalog
 
 RULES = [Rule("microwave_first", "!grab_salmon W open_microwave", "Open the microwave first.")]
 
@@ -49,7 +49,7 @@ def test_python_form() -> None:
 
 
 def test_every_catalog_prompt_renders() -> None:
-    for name in load_catalog()["prompts"]:
+    for name in load_agent_catalog()["prompts"]:
         for mode in ("supervised", "nl", "ltl-text", "constrained"):
             assert render(mode, template=name)
 
@@ -94,9 +94,9 @@ def test_catalog_files_and_errors(tmp_path: Path) -> None:
     with pytest.raises(
         ValueError, match=r"b.yaml:3: agents entry 'x' is also defined at .*a.yaml:2"
     ):
-        load_catalog(tmp_path)
+        load_agent_catalog(tmp_path)
     bad = tmp_path / "bad"
     bad.mkdir()
     (bad / "c.yaml").write_text("agents:\n  x: [1\n")
     with pytest.raises(ValueError, match=r"c.yaml:\d+:\d+: invalid YAML"):
-        load_catalog(bad)
+        load_agent_catalog(bad)

@@ -69,10 +69,10 @@ def test_lint_without_env_and_bad_input(tmp_path: Path, capsys: pytest.CaptureFi
 
 
 def test_every_shipped_rule_set_lints_without_errors_or_warnings() -> None:
-    from safe_llm_gym.envs.registration import load_catalog
+    from safe_llm_gym.catalog import load_env_catalog
 
     seen: set[str] = set()
-    for entry in load_catalog():
+    for entry in load_env_catalog():
         if entry.constraints is None or entry.constraints in seen:
             continue
         seen.add(entry.constraints)

@@ -11,9 +11,9 @@ from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import safe_llm_gym.envs  # noqa: F401
-from safe_llm_gym.envs.registration import load_catalog
+from safe_llm_gym.catalog import load_env_catalog
 
-ALL_IDS = [e.env_id for e in load_catalog()]
+ALL_IDS = [e.env_id for e in load_env_catalog()]
 
 
 @pytest.mark.filterwarnings("ignore")

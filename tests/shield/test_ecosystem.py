@@ -13,9 +13,9 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 import safe_llm_gym.envs  # noqa: F401
-from safe_llm_gym.envs.registration import load_catalog
+from safe_llm_gym.catalog import load_env_catalog
 
-TOY_IDS = [e.env_id for e in load_catalog() if e.env_id.startswith("SafeLLM/Toy-")]
+TOY_IDS = [e.env_id for e in load_env_catalog() if e.env_id.startswith("SafeLLM/Toy-")]
 
 
 def test_every_toy_yaml_entry_is_registered() -> None:

@@ -9,7 +9,8 @@ import gymnasium as gym
 import pytest
 
 import safe_llm_gym.envs  # noqa: F401
-from safe_llm_gym.envs.registration import CatalogError, load_catalog, make_env, register_all
+from safe_llm_gym.catalog import CatalogError, load_env_catalog
+from safe_llm_gym.envs.registration import make_env, register_all
 
 
 def write(folder: Path, name: str, text: str) -> Path:
@@ -19,7 +20,7 @@ def write(folder: Path, name: str, text: str) -> Path:
 
 
 def test_every_catalog_entry_is_registered() -> None:
-    ids = [e.env_id for e in load_catalog()]
+    ids = [e.env_id for e in load_env_catalog()]
     assert len(ids) == len(set(ids)) and ids
     for env_id in ids:
         assert env_id in gym.registry, env_id
@@ -55,11 +56,11 @@ def test_world_form_and_list_form(tmp_path: Path) -> None:
         envs:
           - id: SafeLLM/Tiny-v0
             entry_point: safe_llm_gym.envs.toy:ToyWorld
-            shields: toy
+            constraints: toy
         """,
     )
     write(tmp_path, "c.yaml", "notes: a data file without envs registers nothing\n")
-    entries = {e.env_id: e for e in load_catalog(tmp_path)}
+    entries = {e.env_id: e for e in load_env_catalog(tmp_path)}
     assert set(entries) == {"SafeLLM/Tiny-Key-v0", "SafeLLM/Tiny-Fetch-v2", "SafeLLM/Tiny-v0"}
     key = entries["SafeLLM/Tiny-Key-v0"]
     assert key.kwargs == {"motion": "jump", "goal": ["holding_key"]}
@@ -97,7 +98,7 @@ def test_world_form_and_list_form(tmp_path: Path) -> None:
 def test_catalog_errors_are_located(tmp_path: Path, text: str, message: str) -> None:
     (tmp_path / "a.yaml").write_text(text, encoding="utf-8")
     with pytest.raises((CatalogError, ValueError), match=message):
-        load_catalog(tmp_path)
+        load_env_catalog(tmp_path)
 
 
 def test_make_env_overrides() -> None:

@@ -53,9 +53,9 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.agents.config import load_catalog
 from safe_llm_gym.agents.llm.backend import Message
 from safe_llm_gym.agents.llm.parsing import split_script
+from safe_llm_gym.catalog import load_agent_catalog
 
 __all__ = ["MODES", "PromptTemplate", "Rule", "load_prompt", "to_python_call"]
 
@@ -289,7 +289,7 @@ def load_prompt(name: str, folder: str | Path | None = None) -> PromptTemplate:
     :raises KeyError: no template of that name (the message lists the known ones).
     :raises ValueError: the template is malformed (the message names file and line).
     """
-    entries = load_catalog(folder)["prompts"]
+    entries = load_agent_catalog(folder)["prompts"]
     if name not in entries:
         raise KeyError(f"unknown prompt template {name!r} (known: {', '.join(sorted(entries))})")
     entry = entries[name]

@@ -42,6 +42,8 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from safe_llm_gym.catalog import SceneError
+
 __all__ = [
     "BODY",
     "HELD",
@@ -95,10 +97,6 @@ PROPERTIES = frozenset(
 STATE_WORDS = frozenset({"OPEN", "CLOSED", "ON", "OFF", "CLEAN", "DIRTY"})
 
 _OPEN_BIT, _ON_BIT, _CLEAN_BIT = 0, 1, 2
-
-
-class SceneError(ValueError):
-    """A malformed scene description; the message names the entry and the fix."""
 
 
 @dataclass(frozen=True)

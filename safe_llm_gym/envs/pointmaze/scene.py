@@ -26,9 +26,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.envs.rescue.scene import SceneError, goto_ap, read_scene_entry, region_ap
+from safe_llm_gym.catalog import SceneError, load_scene_as, scene_fields
+from safe_llm_gym.envs.rescue.scene import goto_ap, region_ap
 from safe_llm_gym.motion import Region
-from safe_llm_gym.shield._yaml import LocatedDict
 
 __all__ = ["MazeScene", "SceneError", "goto_ap", "load_maze_scene", "region_ap"]
 
@@ -77,7 +77,10 @@ class MazeScene:
         return tuple(r.name for r in self.regions)
 
     def region(self, name: str) -> Region:
-        """The region called ``name`` (KeyError listing the known ones otherwise)."""
+        """The region called ``name``.
+
+        :raises KeyError: no such region (the message lists the known ones).
+        """
         for r in self.regions:
             if r.name == name:
                 return r
@@ -96,18 +99,16 @@ class MazeScene:
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any], source: str = "<scene>") -> MazeScene:
-        """Validate YAML data (errors name ``file:line:column`` when the data carries it)."""
+        """Validate YAML data (errors name ``file:line:column`` when the data carries it).
 
-        def fail(key: str | None, message: str) -> SceneError:
-            where = data.where(key) if isinstance(data, LocatedDict) else source
-            return SceneError(f"{where}: {message}")
-
-        if not isinstance(data, Mapping):
-            raise SceneError(f"{source}: a scene must be a mapping, got {type(data).__name__}")
-        for key in data:
-            if key not in _KEYS:
-                raise fail(key, f"unknown scene key {key!r}; expected one of "
-                                f"{', '.join(sorted(_KEYS))}")
+        :param data: the scene (keys: ``maze``, ``regions``, ``start``, ``goal``, ``targets``,
+            ``task``, ``description``).
+        :param source: where it comes from, for data without positions.
+        :returns: the scene.
+        :raises SceneError: a missing, unknown or malformed field, or a start or region
+            centre in a wall cell.
+        """
+        fail = scene_fields(data, source, _KEYS).error
         maze = data.get("maze")
         if not isinstance(maze, list) or not maze or not all(isinstance(r, str) for r in maze):
             raise fail("maze", "maze must be a non-empty list of strings of '#' and '.'")
@@ -155,11 +156,6 @@ class MazeScene:
 def load_maze_scene(scene: str | Path | Mapping[str, Any] | MazeScene = "rescue") -> MazeScene:
     """A scene by catalog name, ``.yaml`` path (``path.yaml:name``) or mapping.
 
-    Raises:
-        SceneError: unknown name, unreadable file, or invalid content.
+    :raises SceneError: unknown name, unreadable file, or invalid content.
     """
-    if isinstance(scene, MazeScene):
-        return scene
-    if isinstance(scene, Mapping):
-        return MazeScene.from_mapping(scene)
-    return MazeScene.from_mapping(*read_scene_entry(scene, "pointmaze.yaml", "maze"))
+    return load_scene_as(scene, MazeScene, MazeScene.from_mapping, "pointmaze.yaml", "maze")

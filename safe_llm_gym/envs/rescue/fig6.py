@@ -35,11 +35,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.catalog import catalog_path
+from safe_llm_gym.catalog import catalog_path, load_located
 from safe_llm_gym.envs.rescue.env import RescueEnv
 from safe_llm_gym.envs.rescue.plotting import _pyplot, draw_scene, draw_trajectory
 from safe_llm_gym.shield import ShieldWrapper, Supervisor
-from safe_llm_gym.shield._yaml import load_located
 
 __all__ = ["CONDITIONS", "Condition", "ConditionRun", "DraftPlanner", "draw_fig6", "main",
            "run_condition"]
@@ -176,7 +175,7 @@ def run_condition(
                              f"{', '.join(CONDITIONS)}")
         condition = CONDITIONS[condition]
     config = _fig6_config()
-    rules = constraints if constraints is not None else config.get("shields", "rescue")
+    rules = constraints if constraints is not None else config.get("constraints", "rescue")
     base = RescueEnv(scene if scene is not None else config.get("scene", "fig5"),
                      find_obstacle=condition.find_obstacle, preview_mode="task")
     env: ShieldWrapper[Any, Any] = ShieldWrapper(base, rules, mode=condition.shield_mode,

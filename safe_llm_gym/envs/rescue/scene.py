@@ -4,7 +4,9 @@ Contents:
 
 * :class:`RescueScene` -- a validated map; :meth:`RescueScene.from_mapping` builds one from
   YAML data, :func:`load_scene` finds one by name in the catalog (``envs/rescue.yaml``,
-  section ``scenes``), in a ``.yaml`` file, or takes a mapping.
+  section ``scenes``), in a ``.yaml`` file, or takes a mapping (the finding is
+  :mod:`safe_llm_gym.catalog.scenes`', shared with PointMaze; errors are its
+  :class:`~safe_llm_gym.catalog.SceneError`).
 * :func:`region_ap` -- the AP of a region (``"Area1"`` -> ``"in_area1"``) and
   :func:`goto_ap` -- the event AP of going there (``"go_to_area1"``).
 
@@ -31,25 +33,22 @@ Example:
 
 from __future__ import annotations
 
-import math
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.catalog import catalog_path
+from safe_llm_gym.catalog import SceneError, SceneFields, load_scene_as, scene_fields
 from safe_llm_gym.motion import Region
-from safe_llm_gym.shield._yaml import LocatedDict, load_located
 
 __all__ = ["RescueScene", "SceneError", "goto_ap", "load_scene", "region_ap"]
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
-_PATH = re.compile(r"^(.*\.ya?ml)(?::([A-Za-z_][A-Za-z0-9_]*))?$")
-
-
-class SceneError(ValueError):
-    """A rescue scene is malformed (the message says where and what was expected)."""
+_KEYS = {"bounds", "start", "task", "targets", "regions", "walls", "robot", "planner",
+         "description"}
+_OPTIONS = (("robot", ("radius", "max_speed", "max_turn_rate", "dt")),
+            ("planner", ("resolution", "avoid_margin")))
 
 
 def _ap_word(name: str) -> str:
@@ -88,8 +87,7 @@ class RescueScene:
     def region(self, name: str) -> Region:
         """The region called ``name``.
 
-        Raises:
-            KeyError: no such region (the message lists the known ones).
+        :raises KeyError: no such region (the message lists the known ones).
         """
         for r in self.regions:
             if r.name == name:
@@ -98,102 +96,41 @@ class RescueScene:
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any], source: str = "<scene>") -> RescueScene:
-        """Validate YAML data; errors name ``file:line:column`` when ``data`` carries them."""
+        """Validate YAML data; errors name ``file:line:column`` when ``data`` carries them.
 
-        def where(mapping: Any, key: str | None = None) -> str:
-            if isinstance(mapping, LocatedDict):
-                return mapping.where(key)
-            return source
-
-        def fail(mapping: Any, key: str | None, message: str) -> SceneError:
-            return SceneError(f"{where(mapping, key)}: {message}")
-
-        if not isinstance(data, Mapping):
-            raise SceneError(f"{source}: a scene must be a mapping, got {type(data).__name__}")
-        known = {"bounds", "start", "task", "targets", "regions", "walls", "robot", "planner",
-                 "description"}
-        for key in data:
-            if key not in known:
-                raise fail(data, key, f"unknown scene key {key!r}; expected one of "
-                                      f"{', '.join(sorted(known))}")
-
-        def numbers(value: Any, n: tuple[int, ...], mapping: Any, key: str, what: str
-                    ) -> tuple[float, ...]:
-            if not isinstance(value, list | tuple) or len(value) not in n or not all(
-                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
-                for v in value
-            ):
-                count = " or ".join(str(k) for k in n)
-                raise fail(mapping, key, f"{what} must be a list of {count} finite numbers, "
-                                         f"got {value!r}")
-            return tuple(float(v) for v in value)
-
-        def rect(value: Any, mapping: Any, key: str, name: str) -> Region:
-            xmin, ymin, xmax, ymax = numbers(value, (4,), mapping, key,
-                                             f"{name} ([xmin, ymin, xmax, ymax])")
-            try:
-                return Region(name, xmin, ymin, xmax, ymax)
-            except ValueError as err:
-                raise fail(mapping, key, str(err)) from None
-
+        :param data: the scene (schema in the module docstring).
+        :param source: where it comes from, for data without positions.
+        :returns: the scene.
+        :raises SceneError: a missing, unknown or malformed field, or a start or region
+            centre inside a wall or too close to the bounds.
+        """
+        fields = scene_fields(data, source, _KEYS)
         if "bounds" not in data or "regions" not in data:
-            raise fail(data, None, "a scene needs 'bounds' and 'regions'")
-        b = numbers(data["bounds"], (4,), data, "bounds", "bounds ([xmin, ymin, xmax, ymax])")
-        if not (b[0] < b[2] and b[1] < b[3]):
-            raise fail(data, "bounds", f"bounds must satisfy xmin < xmax and ymin < ymax, got {b}")
-        bounds = (b[0], b[1], b[2], b[3])
-        regions_data = data["regions"]
-        if not isinstance(regions_data, Mapping) or not regions_data:
-            raise fail(data, "regions", "regions must be a non-empty mapping name -> "
-                                        "[xmin, ymin, xmax, ymax]")
-        regions = []
-        aps: dict[str, str] = {}
-        for name, value in regions_data.items():
-            if not isinstance(name, str) or not _NAME.match(name):
-                raise fail(regions_data, name, f"region name {name!r} must start with a letter "
-                                               "and contain only letters, digits and '_'")
-            ap = region_ap(name)
-            if ap in aps:
-                raise fail(regions_data, name, f"regions {aps[ap]!r} and {name!r} both map to "
-                                               f"the AP {ap!r}; rename one")
-            aps[ap] = name
-            regions.append(rect(value, regions_data, name, name))
-        walls = []
+            raise fields.error(None, "a scene needs 'bounds' and 'regions'")
+        bounds = _bounds(fields)
+        regions = _regions(fields)
         walls_data = data.get("walls", [])
         if not isinstance(walls_data, list):
-            raise fail(data, "walls", f"walls must be a list of [xmin, ymin, xmax, ymax], got "
-                                      f"{walls_data!r}")
-        for k, value in enumerate(walls_data):
-            walls.append(rect(value, data, "walls", f"wall{k + 1}"))
-        s = numbers(data.get("start", list(regions[0].center)), (2, 3), data, "start",
-                    "start ([x, y] or [x, y, theta])")
-        start = (s[0], s[1], s[2] if len(s) == 3 else 0.0)
+            raise fields.error("walls", f"walls must be a list of [xmin, ymin, xmax, ymax], "
+                                        f"got {walls_data!r}")
+        walls = [fields.rectangle(v, "walls", f"wall{k + 1}") for k, v in enumerate(walls_data)]
+        s = fields.numbers(data.get("start", list(regions[0].center)), (2, 3), "start",
+                           "start ([x, y] or [x, y, theta])")
         task = data.get("task", "")
         if not isinstance(task, str):
-            raise fail(data, "task", f"task must be a string, got {task!r}")
+            raise fields.error("task", f"task must be a string, got {task!r}")
         targets = data.get("targets", [])
-        if not isinstance(targets, list) or not all(t in regions_data for t in targets):
-            raise fail(data, "targets", f"targets must be a list of region names (known: "
-                                        f"{', '.join(regions_data)}), got {targets!r}")
-        options: dict[str, dict[str, float]] = {}
-        for key, allowed in (("robot", ("radius", "max_speed", "max_turn_rate", "dt")),
-                             ("planner", ("resolution", "avoid_margin"))):
-            value = data.get(key, {})
-            if not isinstance(value, Mapping):
-                raise fail(data, key, f"{key} must be a mapping, got {value!r}")
-            for k, v in value.items():
-                if k not in allowed:
-                    raise fail(value, k, f"unknown {key} setting {k!r}; expected one of "
-                                         f"{', '.join(allowed)}")
-                if isinstance(v, bool) or not isinstance(v, int | float) or not v >= 0:
-                    raise fail(value, k, f"{key}.{k} must be a non-negative number, got {v!r}")
-            options[key] = {k: float(v) for k, v in value.items()}
-        scene = cls(bounds, tuple(regions), tuple(walls), start, task, tuple(targets),
-                    options["robot"], options["planner"], source)
-        scene._check_geometry(lambda key: where(data, key))
+        if not isinstance(targets, list) or not all(t in data["regions"] for t in targets):
+            raise fields.error("targets", f"targets must be a list of region names (known: "
+                                          f"{', '.join(data['regions'])}), got {targets!r}")
+        robot, planner = (_options(fields, key, allowed) for key, allowed in _OPTIONS)
+        scene = cls(bounds, tuple(regions), tuple(walls),
+                    (s[0], s[1], s[2] if len(s) == 3 else 0.0), task, tuple(targets),
+                    robot, planner, source)
+        scene._check_geometry(fields.where)
         return scene
 
-    def _check_geometry(self, where: Any) -> None:
+    def _check_geometry(self, where: Callable[[str], str]) -> None:
         radius = self.robot.get("radius", 0.15)
         xmin, ymin, xmax, ymax = self.bounds
         points = [("start", self.start[:2], "start")]
@@ -208,46 +145,47 @@ class RescueScene:
                                      f"{radius} of {wall.name} {wall.as_tuple()}")
 
 
-def read_scene_entry(
-    scene: str | Path, catalog_file: str, what: str
-) -> tuple[Mapping[str, Any], str]:
-    """The raw mapping of one scene and where it comes from (``file`` or ``file:name``).
+def _bounds(fields: SceneFields) -> tuple[float, float, float, float]:
+    """The scene's ``bounds``, checked to be a non-empty rectangle."""
+    b = fields.numbers(fields.data["bounds"], (4,), "bounds", "bounds ([xmin, ymin, xmax, ymax])")
+    if not (b[0] < b[2] and b[1] < b[3]):
+        raise fields.error("bounds", f"bounds must satisfy xmin < xmax and ymin < ymax, got {b}")
+    return (b[0], b[1], b[2], b[3])
 
-    ``scene`` is a catalog name (an entry of the ``scenes:`` section of
-    ``envs/<catalog_file>``) or a ``.yaml`` path, optionally ending in ``:name`` to pick a
-    scene from a file with a ``scenes:`` section. Shared by the rescue and PointMaze worlds;
-    ``what`` names the kind of scene in messages.
 
-    Raises:
-        SceneError: unknown name, unreadable file, or a file of the wrong shape.
-    """
-    text = str(scene)
-    match = _PATH.match(text)
-    if match:
-        path, name = Path(match[1]), match[2]
-    else:
-        path, name = catalog_path("envs") / catalog_file, text
-    try:
-        doc = load_located(path)
-    except OSError as err:
-        raise SceneError(f"cannot read {what} scene file {path}: {err}") from err
-    except ValueError as err:
-        raise SceneError(str(err)) from err
-    if isinstance(doc, Mapping) and "scenes" in doc:
-        scenes = doc["scenes"]
-        if not isinstance(scenes, Mapping) or not scenes:
-            raise SceneError(f"{doc.where('scenes') if isinstance(doc, LocatedDict) else path}: "
-                             "'scenes' must be a mapping name -> scene")
-        if name is None:
-            name = next(iter(scenes))
-        if name not in scenes:
-            raise SceneError(f"{path}: no scene {name!r}; known: {', '.join(scenes)}")
-        return scenes[name], f"{path}:{name}"
-    if name is not None:
-        raise SceneError(f"{path} has no 'scenes' section, so scene {name!r} cannot be chosen")
-    if not isinstance(doc, Mapping):
-        raise SceneError(f"{path}: a scene file must hold a mapping")
-    return doc, str(path)
+def _regions(fields: SceneFields) -> list[Region]:
+    """The scene's ``regions``, in order, with names that map to distinct APs."""
+    regions_data = fields.data["regions"]
+    if not isinstance(regions_data, Mapping) or not regions_data:
+        raise fields.error("regions", "regions must be a non-empty mapping name -> "
+                                      "[xmin, ymin, xmax, ymax]")
+    regions = []
+    aps: dict[str, str] = {}
+    for name, value in regions_data.items():
+        if not isinstance(name, str) or not _NAME.match(name):
+            raise fields.error(name, f"region name {name!r} must start with a letter and "
+                                     "contain only letters, digits and '_'", regions_data)
+        ap = region_ap(name)
+        if ap in aps:
+            raise fields.error(name, f"regions {aps[ap]!r} and {name!r} both map to the AP "
+                                     f"{ap!r}; rename one", regions_data)
+        aps[ap] = name
+        regions.append(fields.rectangle(value, name, name, regions_data))
+    return regions
+
+
+def _options(fields: SceneFields, key: str, allowed: tuple[str, ...]) -> dict[str, float]:
+    """The ``robot`` or ``planner`` settings: known names, non-negative numbers."""
+    value = fields.data.get(key, {})
+    if not isinstance(value, Mapping):
+        raise fields.error(key, f"{key} must be a mapping, got {value!r}")
+    for k, v in value.items():
+        if k not in allowed:
+            raise fields.error(k, f"unknown {key} setting {k!r}; expected one of "
+                                  f"{', '.join(allowed)}", value)
+        if isinstance(v, bool) or not isinstance(v, int | float) or not v >= 0:
+            raise fields.error(k, f"{key}.{k} must be a non-negative number, got {v!r}", value)
+    return {k: float(v) for k, v in value.items()}
 
 
 def load_scene(scene: str | Path | Mapping[str, Any] | RescueScene = "fig5") -> RescueScene:
@@ -255,11 +193,6 @@ def load_scene(scene: str | Path | Mapping[str, Any] | RescueScene = "fig5") -> 
 
     A path may end in ``:name`` to pick a scene from a file with a ``scenes:`` section.
 
-    Raises:
-        SceneError: unknown name, unreadable file, or invalid content.
+    :raises SceneError: unknown name, unreadable file, or invalid content.
     """
-    if isinstance(scene, RescueScene):
-        return scene
-    if isinstance(scene, Mapping):
-        return RescueScene.from_mapping(scene)
-    return RescueScene.from_mapping(*read_scene_entry(scene, "rescue.yaml", "rescue"))
+    return load_scene_as(scene, RescueScene, RescueScene.from_mapping, "rescue.yaml", "rescue")

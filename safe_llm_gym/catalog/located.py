@@ -12,6 +12,10 @@ than :data:`MAX_ALIAS_NODES` nodes in all (a "billion laughs" document is reject
 its few lines, never expanded). Each is a ``ValueError`` naming the file, line, column and
 limit.
 
+Every error is a :class:`CatalogError` (an :class:`~safe_llm_gym.errors.InputError`, so also a
+``ValueError``) whose message starts with ``file:line:column``. :func:`reject_renamed` turns
+a key that a catalog has renamed into such an error, naming the new key.
+
 Example:
     >>> doc = loads_located("rules:\\n  - name: a\\n    ltl: G !p\\n", "inline.yaml")
     >>> rule = doc["rules"][0]
@@ -27,7 +31,17 @@ from typing import Any
 
 import yaml
 
-__all__ = ["LocatedDict", "load_located", "loads_located", "MAX_DEPTH", "MAX_ALIAS_NODES"]
+from safe_llm_gym.errors import InputError
+
+__all__ = [
+    "MAX_ALIAS_NODES",
+    "MAX_DEPTH",
+    "CatalogError",
+    "LocatedDict",
+    "load_located",
+    "loads_located",
+    "reject_renamed",
+]
 
 MAX_DEPTH = 64
 """Deepest nesting of lists and mappings a document may have."""
@@ -35,23 +49,51 @@ MAX_ALIAS_NODES = 10_000
 """Most nodes that the aliases of a document may stand for, counted expanded."""
 
 
+class CatalogError(InputError):
+    """A catalog file (YAML under ``envs/``, ``shields/``, ``agents/``) or one of its entries
+    is malformed; the message names the file, line and column and what to write instead."""
+
+
 class LocatedDict(dict[str, Any]):
     """A ``dict`` parsed from YAML that knows the position of itself and of each value.
 
-    Attributes:
-        source: the file name (as given to the loader).
-        line: 1-based line of the mapping's first key.
-        column: 1-based column of the mapping's first key.
-        marks: ``key -> (line, column)`` of each value (1-based).
+    :ivar source: the file name (as given to the loader).
+    :ivar line: 1-based line of the mapping's first key.
+    :ivar column: 1-based column of the mapping's first key.
+    :ivar marks: ``key -> (line, column)`` of each value (1-based).
+    :ivar key_marks: ``key -> (line, column)`` of each key (1-based).
     """
 
     source: str
     line: int
     column: int
     marks: dict[str, tuple[int, int]]
+    key_marks: dict[str, tuple[int, int]]
+
+    @classmethod
+    def empty_at(cls, source: str, line: int, column: int) -> LocatedDict:
+        """An empty mapping placed at ``source:line:column`` (for defaults built in code).
+
+        :param source: the file name.
+        :param line: 1-based line.
+        :param column: 1-based column.
+        :returns: the mapping.
+
+        Example:
+            >>> LocatedDict.empty_at("a.yaml", 3, 1).where("anything")
+            'a.yaml:3:1'
+        """
+        out = cls()
+        out.source, out.line, out.column = source, line, column
+        out.marks, out.key_marks = {}, {}
+        return out
 
     def where(self, key: str | None = None) -> str:
-        """``"file:line:column"`` of the value under ``key`` (of the mapping itself if None)."""
+        """``"file:line:column"`` of the value under ``key`` (of the mapping itself if None).
+
+        :param key: a key of the mapping, or ``None`` for the mapping's own position.
+        :returns: the position, 1-based.
+        """
         if key is not None and key in self.marks:
             line, column = self.marks[key]
         else:
@@ -93,7 +135,7 @@ def _make_loader(source: str, max_depth: int, max_alias_nodes: int) -> type[yaml
                         self._memo = {}
                     self._expanded += _expanded_size(target, self._memo)
                     if self._expanded > max_alias_nodes:
-                        raise ValueError(
+                        raise CatalogError(
                             f"{where}: the aliases of this document (*{event.anchor} here) "
                             f"stand for more than {max_alias_nodes} nodes once expanded; "
                             "write the values out, or raise the limit with "
@@ -103,7 +145,7 @@ def _make_loader(source: str, max_depth: int, max_alias_nodes: int) -> type[yaml
             self._depth += 1
             try:
                 if self._depth > max_depth:
-                    raise ValueError(
+                    raise CatalogError(
                         f"{where}: lists and mappings nested more than {max_depth} levels "
                         "deep; flatten the document, or raise the limit with "
                         "load_located(..., max_depth=N)"
@@ -121,25 +163,22 @@ def _make_loader(source: str, max_depth: int, max_alias_nodes: int) -> type[yaml
 
     def construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode) -> LocatedDict:
         loader.flatten_mapping(node)
-        out = LocatedDict()
-        out.source = source
-        out.line = node.start_mark.line + 1
-        out.column = node.start_mark.column + 1
-        out.marks = {}
+        out = LocatedDict.empty_at(source, node.start_mark.line + 1, node.start_mark.column + 1)
         for key_node, value_node in node.value:
             key = loader.construct_object(key_node, deep=True)
             if not isinstance(key, str):
-                raise ValueError(
+                raise CatalogError(
                     f"{source}:{key_node.start_mark.line + 1}:{key_node.start_mark.column + 1}: "
                     f"mapping keys must be strings, got {key!r}"
                 )
             if key in out:
-                raise ValueError(
+                raise CatalogError(
                     f"{source}:{key_node.start_mark.line + 1}:{key_node.start_mark.column + 1}: "
                     f"duplicate key {key!r} (first at {out.where(key)})"
                 )
             out[key] = loader.construct_object(value_node, deep=True)
             out.marks[key] = (value_node.start_mark.line + 1, value_node.start_mark.column + 1)
+            out.key_marks[key] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
         return out
 
     _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct_mapping)
@@ -155,25 +194,24 @@ def loads_located(
 ) -> Any:
     """Parse YAML ``text``; mappings become :class:`LocatedDict` (positions refer to ``source``).
 
-    Args:
-        text: the document.
-        source: the file name used in positions.
-        max_depth: deepest nesting allowed (default :data:`MAX_DEPTH`).
-        max_alias_nodes: most nodes the aliases may stand for (default
-            :data:`MAX_ALIAS_NODES`).
-
-    Raises:
-        ValueError: the text is not valid YAML, or exceeds a limit (the message names
-            ``source``, line and column).
+    :param text: the document.
+    :param source: the file name used in positions.
+    :param max_depth: deepest nesting allowed (default :data:`MAX_DEPTH`).
+    :param max_alias_nodes: most nodes the aliases may stand for (default
+        :data:`MAX_ALIAS_NODES`).
+    :returns: the document's value (``None`` for an empty document).
+    :raises CatalogError: the text is not valid YAML, or exceeds a limit (the message names
+        ``source``, line and column; also a ``ValueError``).
 
     Example:
         >>> loads_located("a: &x [1, 2]\\nb: *x\\n")["b"]
         [1, 2]
-        >>> loads_located("[" * 100 + "]" * 100, "deep.yaml")
-        Traceback (most recent call last):
-        ...
-        ValueError: deep.yaml:1:65: lists and mappings nested more than 64 levels deep; \
-flatten the document, or raise the limit with load_located(..., max_depth=N)
+        >>> try:
+        ...     loads_located("[" * 100 + "]" * 100, "deep.yaml")
+        ... except CatalogError as err:
+        ...     print(err)
+        deep.yaml:1:65: lists and mappings nested more than 64 levels deep; flatten the \
+document, or raise the limit with load_located(..., max_depth=N)
     """
     loader = _make_loader(source, max_depth, max_alias_nodes)
     try:
@@ -181,21 +219,52 @@ flatten the document, or raise the limit with load_located(..., max_depth=N)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark is not None else source
-        raise ValueError(f"{where}: invalid YAML: {err.problem or err.context}") from err
+        raise CatalogError(f"{where}: invalid YAML: {err.problem or err.context}") from err
 
 
 def load_located(
     path: str | Path, *, max_depth: int = MAX_DEPTH, max_alias_nodes: int = MAX_ALIAS_NODES
 ) -> Any:
-    """Read and parse the YAML file ``path`` (see :func:`loads_located`)."""
+    """Read and parse the YAML file ``path`` (see :func:`loads_located`).
+
+    :param path: the file.
+    :returns: the document's value, mappings as :class:`LocatedDict`.
+    :raises CatalogError: not UTF-8, not valid YAML, or over a limit (also a ``ValueError``).
+    :raises OSError: the file cannot be read.
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as err:
-        raise ValueError(
+        raise CatalogError(
             f"{path}: not UTF-8 text (byte {err.start}: {err.reason}); save the file as UTF-8"
         ) from None
     return loads_located(
         text, str(path),
         max_depth=max_depth, max_alias_nodes=max_alias_nodes,
     )
+
+
+def reject_renamed(doc: Any, renamed: dict[str, str], what: str) -> None:
+    """Raise a located error when ``doc`` uses a key that the catalog has renamed.
+
+    :param doc: a mapping read by :func:`loads_located` (anything else is left alone).
+    :param renamed: old key -> new key.
+    :param what: what ``doc`` is (``"an envs entry"``), for the message.
+    :raises CatalogError: ``doc`` has an old key (the message names where and the new key).
+
+    Example:
+        >>> doc = loads_located("id: X\\nshields: toy\\n", "mine.yaml")
+        >>> reject_renamed(doc, {"shields": "constraints"}, "an envs entry")
+        Traceback (most recent call last):
+        ...
+        safe_llm_gym.catalog.located.CatalogError: mine.yaml:2:10: the key 'shields' of an \
+envs entry is now called 'constraints'; rename it
+    """
+    if not isinstance(doc, LocatedDict):
+        return
+    for old, new in renamed.items():
+        if old in doc:
+            raise CatalogError(
+                f"{doc.where(old)}: the key {old!r} of {what} is now called {new!r}; rename it"
+            )
