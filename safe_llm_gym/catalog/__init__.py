@@ -35,6 +35,7 @@ from safe_llm_gym.catalog.located import (
 )
 from safe_llm_gym.catalog.paths import CATALOGS, catalog_path, load_reference
 from safe_llm_gym.catalog.scenes import (
+    NamedRegions,
     SceneError,
     SceneFields,
     load_scene_as,
@@ -49,6 +50,7 @@ __all__ = [
     "CatalogError",
     "EnvEntry",
     "LocatedDict",
+    "NamedRegions",
     "SceneError",
     "SceneFields",
     "agent_config",

@@ -9,6 +9,8 @@ mapping. This module holds what the worlds share:
   also a ``ValueError``), the message naming ``file:line:column`` where the data has it.
 * :func:`read_scene_entry` -- the raw mapping of a scene named by catalog name or path.
 * :func:`load_scene_as` -- a validated scene object from any of the three forms.
+* :class:`NamedRegions` -- ``region_names`` and ``region(name)`` for a scene class with a
+  ``regions`` tuple (rescue's and PointMaze's).
 * :class:`SceneFields` / :func:`scene_fields` -- located checks of one scene mapping's fields
   (numbers, rectangles, key sets), for the worlds' ``from_mapping`` validators.
 
@@ -41,7 +43,14 @@ from safe_llm_gym.catalog.paths import catalog_path
 from safe_llm_gym.errors import InputError
 from safe_llm_gym.motion import Region
 
-__all__ = ["SceneError", "SceneFields", "load_scene_as", "read_scene_entry", "scene_fields"]
+__all__ = [
+    "NamedRegions",
+    "SceneError",
+    "SceneFields",
+    "load_scene_as",
+    "read_scene_entry",
+    "scene_fields",
+]
 
 _PATH = re.compile(r"^(.*\.ya?ml)(?::([A-Za-z_][A-Za-z0-9_]*))?$")
 
@@ -50,6 +59,41 @@ S = TypeVar("S")
 
 class SceneError(InputError):
     """A scene is malformed (the message says where and what was expected)."""
+
+
+class NamedRegions:
+    """Mixin of a scene with named regions in action order (its ``regions`` field).
+
+    Example:
+        >>> from dataclasses import dataclass
+        >>> @dataclass(frozen=True)
+        ... class Two(NamedRegions):
+        ...     regions: tuple[Region, ...]
+        >>> two = Two((Region("Base", 0, 0, 1, 1), Region("Tool", 2, 0, 3, 1)))
+        >>> two.region_names, two.region("Tool").center
+        (('Base', 'Tool'), (2.5, 0.5))
+        >>> two.region("Tol")
+        Traceback (most recent call last):
+        ...
+        KeyError: "no region 'Tol'; known: Base, Tool"
+    """
+
+    regions: tuple[Region, ...]
+
+    @property
+    def region_names(self) -> tuple[str, ...]:
+        """Region names in action order."""
+        return tuple(r.name for r in self.regions)
+
+    def region(self, name: str) -> Region:
+        """The region called ``name``.
+
+        :raises KeyError: no such region (the message lists the known ones).
+        """
+        for r in self.regions:
+            if r.name == name:
+                return r
+        raise KeyError(f"no region {name!r}; known: {', '.join(self.region_names)}")
 
 
 @dataclass(frozen=True)

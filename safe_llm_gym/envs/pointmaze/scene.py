@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.catalog import SceneError, load_scene_as, scene_fields
+from safe_llm_gym.catalog import NamedRegions, SceneError, load_scene_as, scene_fields
 from safe_llm_gym.envs.rescue.scene import goto_ap, region_ap
 from safe_llm_gym.motion import Region
 
@@ -36,7 +36,7 @@ _KEYS = {"maze", "regions", "start", "goal", "targets", "task", "description"}
 
 
 @dataclass(frozen=True)
-class MazeScene:
+class MazeScene(NamedRegions):
     """A validated PointMaze scene (see :func:`load_maze_scene`)."""
 
     maze: tuple[str, ...]
@@ -70,21 +70,6 @@ class MazeScene:
                    ymax - i * s)
             for i, row in enumerate(self.maze) for j, ch in enumerate(row) if ch == "#"
         )
-
-    @property
-    def region_names(self) -> tuple[str, ...]:
-        """Region names in action order."""
-        return tuple(r.name for r in self.regions)
-
-    def region(self, name: str) -> Region:
-        """The region called ``name``.
-
-        :raises KeyError: no such region (the message lists the known ones).
-        """
-        for r in self.regions:
-            if r.name == name:
-                return r
-        raise KeyError(f"no region {name!r}; known: {', '.join(self.region_names)}")
 
     def cell_of(self, x: float, y: float) -> tuple[int, int]:
         """``(row, column)`` of the cell containing ``(x, y)``."""

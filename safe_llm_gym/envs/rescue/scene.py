@@ -39,7 +39,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.catalog import SceneError, SceneFields, load_scene_as, scene_fields
+from safe_llm_gym.catalog import (
+    NamedRegions,
+    SceneError,
+    SceneFields,
+    load_scene_as,
+    scene_fields,
+)
 from safe_llm_gym.motion import Region
 
 __all__ = ["RescueScene", "SceneError", "goto_ap", "load_scene", "region_ap"]
@@ -66,7 +72,7 @@ def goto_ap(name: str) -> str:
 
 
 @dataclass(frozen=True)
-class RescueScene:
+class RescueScene(NamedRegions):
     """A validated rescue map (see the module docstring for the YAML schema)."""
 
     bounds: tuple[float, float, float, float]
@@ -78,21 +84,6 @@ class RescueScene:
     robot: Mapping[str, float] = field(default_factory=dict)
     planner: Mapping[str, float] = field(default_factory=dict)
     source: str = ""
-
-    @property
-    def region_names(self) -> tuple[str, ...]:
-        """Region names in action order."""
-        return tuple(r.name for r in self.regions)
-
-    def region(self, name: str) -> Region:
-        """The region called ``name``.
-
-        :raises KeyError: no such region (the message lists the known ones).
-        """
-        for r in self.regions:
-            if r.name == name:
-                return r
-        raise KeyError(f"no region {name!r}; known: {', '.join(self.region_names)}")
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any], source: str = "<scene>") -> RescueScene:
