@@ -31,7 +31,6 @@ import warnings
 from collections.abc import Sequence
 from importlib.abc import MetaPathFinder
 from importlib.machinery import ModuleSpec
-from importlib.util import find_spec
 from types import ModuleType
 from typing import Any
 
@@ -56,16 +55,21 @@ def _register_envs() -> None:
 
 
 class _AfterGymnasium(MetaPathFinder):
-    """One-shot import hook: runs :func:`_register_envs` right after gymnasium is imported."""
+    """Import hook: runs :func:`_register_envs` right after gymnasium's ``__init__`` has run,
+    then leaves ``sys.meta_path`` (a ``find_spec`` that is not followed by an import, such as
+    a library checking whether gymnasium is installed, leaves it in place)."""
 
     def find_spec(
         self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
     ) -> ModuleSpec | None:
         if fullname != "gymnasium":
             return None
-        if self in sys.meta_path:
-            sys.meta_path.remove(self)
-        spec = find_spec(fullname)
+        spec = None
+        for finder in sys.meta_path:
+            if finder is not self and hasattr(finder, "find_spec"):
+                spec = finder.find_spec(fullname, path, target)
+                if spec is not None:
+                    break
         loader: Any = spec.loader if spec is not None else None
         if loader is None or not hasattr(loader, "exec_module"):
             return spec
@@ -73,6 +77,8 @@ class _AfterGymnasium(MetaPathFinder):
 
         def exec_module(module: ModuleType) -> None:
             run(module)
+            if self in sys.meta_path:
+                sys.meta_path.remove(self)
             _register_envs()
 
         loader.exec_module = exec_module

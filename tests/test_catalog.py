@@ -41,6 +41,9 @@ def run_python(code: str, cwd: Path) -> str:
         "import safe_llm_gym, gymnasium as gym",  # the hook registers after gymnasium loads
         "import gymnasium as gym, safe_llm_gym",  # gymnasium first: registered at once
         "import safe_llm_gym.shield, gymnasium as gym",  # gymnasium first loads mid-shield
+        # a library asking whether gymnasium is installed (find_spec, no import) first
+        "import safe_llm_gym, importlib.util; importlib.util.find_spec('gymnasium'); "
+        "import gymnasium as gym",
     ],
 )
 def test_import_safe_llm_gym_registers_the_envs(imports: str, tmp_path: Path) -> None:
@@ -108,6 +111,11 @@ def write(folder: Path, name: str, text: str) -> None:
             "world: Tiny\nentry_point: m:C\ntasks:\n  - {task: K, shields: toy:key}\n",
             "a.yaml:4:24",
             "a task entry",
+        ),
+        (
+            "envs: []\ntasks:\n  Key:\n    text: Get the key.\n    shields: toy:key\n",
+            "a.yaml:5:14",
+            "a task spec",
         ),
     ],
 )

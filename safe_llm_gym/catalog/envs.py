@@ -208,7 +208,10 @@ def _task_specs(doc: LocatedDict) -> dict[str, Mapping[str, Any]]:
     tasks = doc.get("tasks")
     if not isinstance(tasks, Mapping):
         return {}
-    return {str(k): v for k, v in tasks.items() if isinstance(v, Mapping)}
+    specs = {str(k): v for k, v in tasks.items() if isinstance(v, Mapping)}
+    for spec in specs.values():
+        reject_renamed(spec, RENAMED_KEYS, "a task spec")
+    return specs
 
 
 def _list_entry(doc: LocatedDict, specs: Mapping[str, Mapping[str, Any]]) -> EnvEntry:

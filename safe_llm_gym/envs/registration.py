@@ -48,6 +48,7 @@ import gymnasium as gym
 from gymnasium.wrappers import TimeLimit
 
 from safe_llm_gym.catalog import load_env_catalog, load_reference
+from safe_llm_gym.errors import InputError
 
 __all__ = ["SHIELD_KWARGS", "make_env", "register_all"]
 
@@ -85,7 +86,8 @@ def make_env(
     :param shield_mode: ``mask``/``replace``/``feedback``/``monitor`` or ``off`` (no wrapper).
     :param overrides: ``gym.make`` keywords: the :data:`SHIELD_KWARGS` and world kwargs.
     :returns: the env.
-    :raises ValueError: an unknown ``shield_mode`` or a malformed ``entry_point``.
+    :raises InputError: an unknown ``shield_mode`` or a malformed ``entry_point`` (also a
+        ``ValueError``).
     """
     settings = dict(shield or {})
     for key in SHIELD_KWARGS:
@@ -107,7 +109,7 @@ def make_env(
     if mode == "off":
         return env
     if mode not in _MODES:
-        raise ValueError(
+        raise InputError(
             f"shield_mode must be one of mask, replace, feedback, monitor, off; got {mode!r}"
         )
     from safe_llm_gym.shield import ShieldWrapper
