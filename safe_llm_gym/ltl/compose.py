@@ -41,6 +41,7 @@ from . import budget as _budget
 from .formula import And, Formula
 from .guards import Alphabet, cubes
 from .monitor import Monitor, Verdict, _check_table, _minimise, _Symbolic
+from .worklist import Worklist
 
 __all__ = ["components", "connected_groups", "lift", "product_monitor"]
 
@@ -144,8 +145,7 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
     budget.keep(sum(len(out) for rows in lifted for out in rows), alphabet.size)
     sink: tuple[int, ...] = (-1,)  # every VIOLATED product state: VIOLATED is absorbing
     start = tuple(m.initial for m in moving)
-    ids: dict[tuple[int, ...], int] = {}
-    order: list[tuple[int, ...]] = []
+    work: Worklist[tuple[int, ...]] = Worklist()
     outputs: list[int] = []
 
     def state_id(key: tuple[int, ...]) -> int:
@@ -153,19 +153,15 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
             [m.verdicts[q] for m, q in zip(moving, key, strict=True)], capped)
         if verdict == Verdict.VIOLATED:
             key = sink
-        found = ids.get(key)
-        if found is None:
-            found = ids[key] = len(order)
-            order.append(key)
+        new = len(work)
+        found = work.id(key)
+        if found == new:  # a new state: its verdict is its output
             outputs.append(verdict)
         return found
 
     state_id(start)
     trans: _Symbolic = []
-    i = 0
-    while i < len(order):
-        budget.states(len(order))
-        key = order[i]
+    for i, key in enumerate(work):
         if key == sink:
             trans.append([(alphabet.full, i)])
         else:
@@ -180,7 +176,6 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
                 out[dst] = out.get(dst, 0) | guard
             budget.keep(len(out), alphabet.size)
             trans.append([(g, d) for d, g in out.items()])
-        i += 1
     trans, outputs, init = _minimise(trans, outputs, 0)
     _check_table(len(trans), len(aps))
     return Monitor(f, aps, trans, outputs, init)

@@ -39,6 +39,7 @@ from .monitor import Verdict, ltl3_monitor_of, violation_monitor_of
 from .parser import parse
 from .simplify import nnf
 from .translate import translate
+from .worklist import Worklist
 
 __all__ = ["Diagnosis", "diagnose", "is_satisfiable", "is_valid", "syntactic_classes"]
 
@@ -116,32 +117,16 @@ def syntactic_classes(formula: Formula | str) -> frozenset[str]:
 def _product_empty(prefixes: Automaton, aut: Automaton) -> bool:
     """Whether no word has all prefixes in ``prefixes`` (a deterministic, all-accepting
     automaton) and is accepted by ``aut``."""
-    ids: dict[tuple[int, int], int] = {}
-    order: list[tuple[int, int]] = []
-    for q in aut.initial:
-        key = (prefixes.initial[0], q)
-        if key not in ids:
-            ids[key] = len(order)
-            order.append(key)
+    work = Worklist((prefixes.initial[0], q) for q in aut.initial)
     edges: list[list[Edge]] = []
-    budget = _budget.current()
-    i = 0
-    while i < len(order):
-        budget.states(len(order))
-        p, q = order[i]
-        out: list[Edge] = []
-        for g1, d1, _ in prefixes.edges[p]:
-            for g2, d2, m in aut.edges[q]:
-                g = g1 & g2
-                if g:
-                    key = (d1, d2)
-                    if key not in ids:
-                        ids[key] = len(order)
-                        order.append(key)
-                    out.append((g, ids[key], m))
-        edges.append(out)
-        i += 1
-    if not order:
+    for p, q in work:
+        edges.append([
+            (g, work.id((d1, d2)), m)
+            for g1, d1, _ in prefixes.edges[p]
+            for g2, d2, m in aut.edges[q]
+            if (g := g1 & g2)
+        ])
+    if not work.keys:
         return True
     product = Automaton(aut.aps, edges, tuple(range(len(aut.initial))), aut.n_acc)
     return product.is_empty()

@@ -43,6 +43,7 @@ from .formula import Formula, Not
 from .guards import Alphabet
 from .parser import parse
 from .translate import translate
+from .worklist import Worklist
 
 __all__ = ["Verdict", "Monitor", "build_monitor", "violation_monitor", "FULL_TABLE_MAX_APS"]
 
@@ -101,14 +102,10 @@ def _subset_product(
     start = tuple(
         frozenset(q for q in a.initial if q in live) for a, live in zip(auts, lives, strict=True)
     )
-    ids = {start: 0}
-    order = [start]
+    work = Worklist([start])
     trans: _Symbolic = []
     budget = _budget.current()
-    i = 0
-    while i < len(order):
-        budget.states(len(order))
-        subsets = order[i]
+    for subsets in work:
         edges_of = [
             [(g, d) for q in sub for g, d, _ in a.edges[q] if d in live]
             for a, sub, live in zip(auts, subsets, lives, strict=False)
@@ -116,16 +113,11 @@ def _subset_product(
         atoms = _atoms((g for es in edges_of for g, _ in es), alphabet.full)
         out: dict[int, int] = {}
         for atom in atoms:
-            succ = tuple(frozenset(d for g, d in es if g & atom) for es in edges_of)
-            if succ not in ids:
-                ids[succ] = len(order)
-                order.append(succ)
-            dst = ids[succ]
+            dst = work.id(tuple(frozenset(d for g, d in es if g & atom) for es in edges_of))
             out[dst] = out.get(dst, 0) | atom
         budget.keep(len(out), alphabet.size)
         trans.append([(g, d) for d, g in out.items()])
-        i += 1
-    return trans, [output(s) for s in order]
+    return trans, [output(s) for s in work.keys]
 
 
 def _minimise(
