@@ -296,19 +296,25 @@ def Or(*operands: Formula) -> Formula:
     return _nary("or", operands)
 
 
+def _parity(kind: str, a: Formula, b: Formula, unit: Formula) -> Formula:
+    """``a xor b`` (``unit=FALSE``) or its dual ``a <-> b`` (``unit=TRUE``): ``unit`` is
+    neutral, the other constant negates, and an operand with itself gives ``unit``."""
+    if a is b:
+        return unit
+    if a is unit:
+        return b
+    if b is unit:
+        return a
+    if a is TRUE or a is FALSE:
+        return Not(b)
+    if b is TRUE or b is FALSE:
+        return Not(a)
+    return Formula(kind, tuple(sorted((a, b), key=_order)))
+
+
 def Xor(a: Formula, b: Formula) -> Formula:
     """Exclusive or."""
-    if a is b:
-        return FALSE
-    if a is FALSE:
-        return b
-    if b is FALSE:
-        return a
-    if a is TRUE:
-        return Not(b)
-    if b is TRUE:
-        return Not(a)
-    return Formula("xor", tuple(sorted((a, b), key=_order)))
+    return _parity("xor", a, b, FALSE)
 
 
 def Implies(a: Formula, b: Formula) -> Formula:
@@ -324,17 +330,7 @@ def Implies(a: Formula, b: Formula) -> Formula:
 
 def Equiv(a: Formula, b: Formula) -> Formula:
     """Equivalence ``a <-> b``."""
-    if a is b:
-        return TRUE
-    if a is TRUE:
-        return b
-    if b is TRUE:
-        return a
-    if a is FALSE:
-        return Not(b)
-    if b is FALSE:
-        return Not(a)
-    return Formula("equiv", tuple(sorted((a, b), key=_order)))
+    return _parity("equiv", a, b, TRUE)
 
 
 def X(f: Formula) -> Formula:
@@ -344,59 +340,68 @@ def X(f: Formula) -> Formula:
     return Formula("X", (f,))
 
 
+def _eventually_or_always(kind: str, dual: str, f: Formula) -> Formula:
+    """``F f`` (``kind="F"``, ``dual="G"``) or ``G f`` (swapped): constants fold, the operator
+    is idempotent and absorbs a ``dual kind`` nested inside it."""
+    if f is TRUE or f is FALSE or f.kind == kind:
+        return f
+    if f.kind == dual and f.children[0].kind == kind:
+        return f
+    return Formula(kind, (f,))
+
+
 def F(f: Formula) -> Formula:
     """Eventually: ``F F a = F a``, ``F G F a = G F a``, constants fold."""
-    if f is TRUE or f is FALSE or f.kind == "F":
-        return f
-    if f.kind == "G" and f.children[0].kind == "F":
-        return f
-    return Formula("F", (f,))
+    return _eventually_or_always("F", "G", f)
 
 
 def G(f: Formula) -> Formula:
     """Always: ``G G a = G a``, ``G F G a = F G a``, constants fold."""
-    if f is TRUE or f is FALSE or f.kind == "G":
-        return f
-    if f.kind == "F" and f.children[0].kind == "G":
-        return f
-    return Formula("G", (f,))
+    return _eventually_or_always("G", "F", f)
 
 
+def _until_or_release(kind: str, a: Formula, b: Formula, stop: Formula) -> Formula:
+    """``a U b`` (``stop=FALSE``) or its dual ``a R b`` (``stop=TRUE``): ``b`` when it is a
+    constant, when ``a`` is ``stop`` or ``a`` is ``b``; ``F b`` or ``G b`` when ``a`` is the
+    other constant."""
+    if b is TRUE or b is FALSE or a is stop or a is b:
+        return b
+    if a is TRUE or a is FALSE:  # the constant that is not ``stop``
+        return F(b) if kind == "U" else G(b)
+    return Formula(kind, (a, b))
+
+
+# U, R, W and M below are one-line wrappers by design, so each operator keeps its own name,
+# signature and docstring; the duplicate finder pairs (U, R) with (W, M) for that shape.
 def U(a: Formula, b: Formula) -> Formula:
     """Strong until ``a U b``."""
-    if b is TRUE or b is FALSE or a is FALSE or a is b:
-        return b
-    if a is TRUE:
-        return F(b)
-    return Formula("U", (a, b))
+    return _until_or_release("U", a, b, FALSE)
 
 
 def R(a: Formula, b: Formula) -> Formula:
     """Release ``a R b`` (= ``!(!a U !b)``)."""
-    if b is TRUE or b is FALSE or a is TRUE or a is b:
+    return _until_or_release("R", a, b, TRUE)
+
+
+def _weak_or_strong(kind: str, a: Formula, b: Formula, done: Formula) -> Formula:
+    """``a W b`` (``done=TRUE``) or its dual ``a M b`` (``done=FALSE``): ``b`` when ``b`` is
+    ``done``, ``a`` the other constant or ``a`` is ``b``; ``done`` when ``a`` is; ``G a`` or
+    ``F a`` when ``b`` is the other constant."""
+    other = FALSE if done is TRUE else TRUE
+    if b is done or a is other or a is b:
         return b
-    if a is FALSE:
-        return G(b)
-    return Formula("R", (a, b))
+    if a is done:
+        return done
+    if b is other:
+        return G(a) if kind == "W" else F(a)
+    return Formula(kind, (a, b))
 
 
 def W(a: Formula, b: Formula) -> Formula:
     """Weak until ``a W b`` (= ``(a U b) | G a``)."""
-    if b is TRUE or a is FALSE or a is b:
-        return b
-    if a is TRUE:
-        return TRUE
-    if b is FALSE:
-        return G(a)
-    return Formula("W", (a, b))
+    return _weak_or_strong("W", a, b, TRUE)
 
 
 def M(a: Formula, b: Formula) -> Formula:
     """Strong release ``a M b`` (= ``b U (a & b)``)."""
-    if b is FALSE or a is TRUE or a is b:
-        return b
-    if a is FALSE:
-        return FALSE
-    if b is TRUE:
-        return F(a)
-    return Formula("M", (a, b))
+    return _weak_or_strong("M", a, b, FALSE)

@@ -45,25 +45,8 @@ from dataclasses import dataclass
 
 from safe_llm_gym.errors import InputError
 
-from .formula import (
-    FALSE,
-    TRUE,
-    And,
-    Equiv,
-    F,
-    Formula,
-    G,
-    Implies,
-    M,
-    Not,
-    Or,
-    R,
-    U,
-    W,
-    X,
-    Xor,
-    ap,
-)
+from . import formula as fm
+from .formula import FALSE, TRUE, Formula, X, ap
 
 __all__ = ["parse", "LTLSyntaxError", "MAX_DEPTH", "MAX_TOKENS", "MAX_CHARS", "MAX_X_DEPTH"]
 
@@ -114,6 +97,7 @@ class _Token:
 _WS = re.compile(r"\s+")
 # Identifier in operand position (Spot's INITIAL start condition).
 _IDENT = re.compile(r"[a-zA-EH-WYZ_.][a-zA-Z0-9_.]*|[FGX][0-9][a-zA-Z0-9_.]*")
+_WORD = re.compile(r"[a-zA-Z0-9_.]+")
 _OPERATORS = [
     ("<-->", "<->"), ("<=>", "<->"), ("<->", "<->"), ("-->", "->"), ("=>", "->"), ("->", "->"),
     ("||", "|"), ("\\/", "|"), ("|", "|"), ("+", "|"),
@@ -150,78 +134,79 @@ def _tokenize(text: str, source: str, max_tokens: int = MAX_TOKENS) -> list[_Tok
                 "limit with parse(..., max_tokens=N)",
                 source,
             )
-        col = i + 1
-        ch = text[i]
         after_operand = bool(tokens) and tokens[-1].kind in ("ap", "tt", "ff", ")")
-        if ch in "()":
-            tokens.append(_Token(ch, ch, col))
-            i += 1
-            continue
-        if ch == '"':
-            j, buf = i + 1, []
-            while j < n and text[j] != '"':
-                if text[j] == "\\" and j + 1 < n:
-                    j += 1
-                buf.append(text[j])
-                j += 1
-            if j >= n:
-                raise LTLSyntaxError(
-                    text, col, "expected a closing '\"' for the AP name opened here", source
-                )
-            if not buf:
-                raise LTLSyntaxError(
-                    text, col, "expected a non-empty AP name between the quotes", source
-                )
-            tokens.append(_Token("ap", "".join(buf), col))
-            i = j + 1
-            continue
-        for spelling, op in _OPERATORS:
-            if text.startswith(spelling, i):
-                tokens.append(_Token("op", op, col))
-                i += len(spelling)
-                break
-        else:
-            if ch.isascii() and (ch.isalnum() or ch in "_."):
-                word_m = re.compile(r"[a-zA-Z0-9_.]+").match(text, i)
-                assert word_m is not None
-                word = word_m.group()
-                if word.lower() in ("true", "1") or word == "1":
-                    tokens.append(_Token("tt", word, col))
-                    i += len(word)
-                    continue
-                if word.lower() == "false" or word == "0":
-                    tokens.append(_Token("ff", word, col))
-                    i += len(word)
-                    continue
-                if word == "xor":
-                    tokens.append(_Token("op", "xor", col))
-                    i += 3
-                    continue
-                if after_operand and ch in "URVWM":
-                    # After an operand Spot never starts an AP with a binary operator letter.
-                    tokens.append(_Token("op", _LETTER_OPS[ch], col))
-                    i += 1
-                    continue
-                ident = _IDENT.match(text, i)
-                if ident and not (len(ident.group()) == 1 and ch in _LETTER_OPS):
-                    tokens.append(_Token("ap", ident.group(), col))
-                    i = ident.end()
-                    continue
-                if ch in _LETTER_OPS:
-                    tokens.append(_Token("op", _LETTER_OPS[ch], col))
-                    i += 1
-                    continue
-            raise LTLSyntaxError(
-                text,
-                col,
-                (
-                    f"expected a binary operator, ')' or the end, got {ch!r}"
-                    if after_operand
-                    else f"expected a formula (an AP, a constant, '(' or a unary operator), "
-                    f"got {ch!r}"
-                ),
-                source,
-            )
+        tok, i = _next_token(text, i, after_operand, source)
+        tokens.append(tok)
+
+
+def _next_token(text: str, i: int, after_operand: bool, source: str) -> tuple[_Token, int]:
+    """The token starting at ``text[i]`` (not a space) and the offset after it."""
+    col = i + 1
+    ch = text[i]
+    if ch in "()":
+        return _Token(ch, ch, col), i + 1
+    if ch == '"':
+        return _quoted(text, i, source)
+    for spelling, op in _OPERATORS:
+        if text.startswith(spelling, i):
+            return _Token("op", op, col), i + len(spelling)
+    if ch.isascii() and (ch.isalnum() or ch in "_."):
+        found = _word(text, i, after_operand)
+        if found is not None:
+            return found
+    raise LTLSyntaxError(
+        text,
+        col,
+        (
+            f"expected a binary operator, ')' or the end, got {ch!r}"
+            if after_operand
+            else f"expected a formula (an AP, a constant, '(' or a unary operator), "
+            f"got {ch!r}"
+        ),
+        source,
+    )
+
+
+def _quoted(text: str, i: int, source: str) -> tuple[_Token, int]:
+    """The AP named by the double-quoted string at ``text[i]`` and the offset after it."""
+    col, n = i + 1, len(text)
+    j, buf = i + 1, []
+    while j < n and text[j] != '"':
+        if text[j] == "\\" and j + 1 < n:
+            j += 1
+        buf.append(text[j])
+        j += 1
+    if j >= n:
+        raise LTLSyntaxError(
+            text, col, "expected a closing '\"' for the AP name opened here", source
+        )
+    if not buf:
+        raise LTLSyntaxError(text, col, "expected a non-empty AP name between the quotes", source)
+    return _Token("ap", "".join(buf), col), j + 1
+
+
+def _word(text: str, i: int, after_operand: bool) -> tuple[_Token, int] | None:
+    """The constant, ``xor``, letter operator or AP starting at ``text[i]`` (a letter, digit,
+    ``_`` or ``.``) and the offset after it; None if none starts there."""
+    col, ch = i + 1, text[i]
+    word_m = _WORD.match(text, i)
+    assert word_m is not None
+    word = word_m.group()
+    if word.lower() in ("true", "1"):
+        return _Token("tt", word, col), i + len(word)
+    if word.lower() == "false" or word == "0":
+        return _Token("ff", word, col), i + len(word)
+    if word == "xor":
+        return _Token("op", "xor", col), i + 3
+    if after_operand and ch in "URVWM":
+        # After an operand Spot never starts an AP with a binary operator letter.
+        return _Token("op", _LETTER_OPS[ch], col), i + 1
+    ident = _IDENT.match(text, i)
+    if ident and not (len(ident.group()) == 1 and ch in _LETTER_OPS):
+        return _Token("ap", ident.group(), col), ident.end()
+    if ch in _LETTER_OPS:
+        return _Token("op", _LETTER_OPS[ch], col), i + 1
+    return None
 
 
 # Binary operators: (precedence, right associative?)
@@ -233,17 +218,17 @@ _BINARY = {
     "U": (5, True), "R": (5, True), "W": (5, True), "M": (5, True),
 }
 _BUILD: dict[str, Callable[[Formula, Formula], Formula]] = {
-    "->": Implies, "<->": Equiv, "|": Or, "xor": Xor, "&": And,
-    "U": U, "R": R, "W": W, "M": M,
+    "->": fm.Implies, "<->": fm.Equiv, "|": fm.Or, "xor": fm.Xor, "&": fm.And,
+    "U": fm.U, "R": fm.R, "W": fm.W, "M": fm.M,
 }
 MAX_DEPTH = 300
 """Deepest nesting of operators a formula text may have (the library recurses on formulas)."""
 MAX_X_DEPTH = 40
 """Most ``X`` operators nested in one another (``X X ... p``): each one multiplies the states
 of the automata; ``parse(..., max_x_depth=N)`` raises it."""
-_NARY = {"&": And, "|": Or}
+_NARY = {"&": fm.And, "|": fm.Or}
 
-_UNARY: dict[str, Callable[[Formula], Formula]] = {"!": Not, "X": X, "F": F, "G": G}
+_UNARY: dict[str, Callable[[Formula], Formula]] = {"!": fm.Not, "X": X, "F": fm.F, "G": fm.G}
 
 
 class _Parser:

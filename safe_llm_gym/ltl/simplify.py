@@ -22,6 +22,8 @@ Example:
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from functools import lru_cache
 
 from .formula import (
@@ -118,38 +120,57 @@ def _is_fg(f: Formula) -> bool:
     return f.kind == "F" and f.children[0].kind == "G"
 
 
+@dataclass(frozen=True)
+class _Side:
+    """One side of the F/G duality: the rewriting rules of one side are those of the other
+    with ``F``/``G``, ``U``/``R``, ``M``/``W``, ``&``/``|`` and eventual/universal swapped."""
+
+    op: str  # "F": op(f) is F f
+    dual_op: str  # "G"
+    make: Callable[[Formula], Formula]  # F
+    dual_make: Callable[[Formula], Formula]  # G
+    until: str  # "U": F(a U b) = F b
+    weak: str  # "M": F(a M b) = F(a & b)
+    join: str  # "and": F(a & s) = F a & s
+    join_make: Callable[..., Formula]  # And
+    meet: str  # "or": F(a | F b) = F(a | b)
+    meet_make: Callable[..., Formula]  # Or
+    pure: Callable[[Formula], bool]  # is_eventual: F e = e
+    dual_pure: Callable[[Formula], bool]  # is_universal
+
+
+def _absorbs(f: Formula, side: _Side) -> bool:
+    """Whether ``side.op f`` is syntactically equivalent to ``f`` (the rules of
+    :func:`is_eventual`, dualised for :func:`is_universal`)."""
+    k = f.kind
+    if k in ("tt", "ff") or k == side.op:
+        return True
+    if k == "X" or k == side.dual_op:
+        return side.pure(f.children[0])
+    if k in ("and", "or") or k == side.weak:
+        return all(side.pure(c) for c in f.children)
+    if k == side.until:
+        return side.pure(f.children[1])
+    return False
+
+
 @lru_cache(maxsize=65536)
 def is_eventual(f: Formula) -> bool:
     """Syntactically a pure eventuality: ``f`` is equivalent to ``F f``."""
-    k = f.kind
-    if k in ("tt", "ff", "F"):
-        return True
-    if k in ("X", "G"):
-        return is_eventual(f.children[0])
-    if k in ("and", "or"):
-        return all(is_eventual(c) for c in f.children)
-    if k == "U":
-        return is_eventual(f.children[1])
-    if k == "M":
-        return all(is_eventual(c) for c in f.children)
-    return False
+    return _absorbs(f, _EVENTUAL)
 
 
 @lru_cache(maxsize=65536)
 def is_universal(f: Formula) -> bool:
     """Syntactically purely universal: ``f`` is equivalent to ``G f``."""
-    k = f.kind
-    if k in ("tt", "ff", "G"):
-        return True
-    if k in ("X", "F"):
-        return is_universal(f.children[0])
-    if k in ("and", "or"):
-        return all(is_universal(c) for c in f.children)
-    if k == "R":
-        return is_universal(f.children[1])
-    if k == "W":
-        return all(is_universal(c) for c in f.children)
-    return False
+    return _absorbs(f, _UNIVERSAL)
+
+
+_EVENTUAL = _Side("F", "G", F, G, "U", "M", "and", And, "or", Or, is_eventual, is_universal)
+_UNIVERSAL = _Side("G", "F", G, F, "R", "W", "or", Or, "and", And, is_universal, is_eventual)
+_SIDE = {"F": _EVENTUAL, "G": _UNIVERSAL}
+_UNTIL_SIDE = {"U": _EVENTUAL, "R": _UNIVERSAL}
+_BINARY: dict[str, Callable[[Formula, Formula], Formula]] = {"U": U, "R": R, "W": W, "M": M}
 
 
 def _suspendable(f: Formula) -> bool:
@@ -162,34 +183,63 @@ def _strip_x(f: Formula) -> Formula:
     return f
 
 
-def _simp_gf(x: Formula) -> Formula | None:
-    """Rewrite ``G F x`` (``x`` simplified), or None if no rule applies."""
-    y = _strip_x(x)  # G F X x = G F x
-    if is_eventual(y):  # G F e = G e
-        return _simp(G(y))
-    if y.kind == "and":  # G F (a & e) = G F a & G e
-        events = [c for c in y.children if is_eventual(c)]
-        if events:
-            rest = And(*(c for c in y.children if not is_eventual(c)))
-            return _simp(And(G(F(rest)), *(G(e) for e in events)))
+def _simp_nested(x: Formula, side: _Side) -> Formula | None:
+    """Rewrite ``G F x`` (``side`` is G's) or ``F G x`` (F's), ``x`` simplified; None if no
+    rule applies. For ``G F x``: ``G F X x = G F x``, ``G F e = G e`` and
+    ``G F (a & e) = G F a & G e``; dually for ``F G x``."""
+    y = _strip_x(x)
+    if side.dual_pure(y):
+        return _simp(side.make(y))
+    if y.kind == side.meet:
+        pure = [c for c in y.children if side.dual_pure(c)]
+        if pure:
+            rest = side.meet_make(*(c for c in y.children if not side.dual_pure(c)))
+            return _simp(side.meet_make(
+                side.make(side.dual_make(rest)), *(side.make(e) for e in pure)
+            ))
     if y is not x:
-        return _simp(G(F(y)))
+        return _simp(side.make(side.dual_make(y)))
     return None
 
 
-def _simp_fg(x: Formula) -> Formula | None:
-    """Rewrite ``F G x`` (``x`` simplified), or None if no rule applies."""
-    y = _strip_x(x)  # F G X x = F G x
-    if is_universal(y):  # F G u = F u
-        return _simp(F(y))
-    if y.kind == "or":  # F G (a | u) = F G a | F u
-        univ = [c for c in y.children if is_universal(c)]
-        if univ:
-            rest = Or(*(c for c in y.children if not is_universal(c)))
-            return _simp(Or(F(G(rest)), *(F(u) for u in univ)))
-    if y is not x:
-        return _simp(F(G(y)))
-    return None
+def _simp_unary(a: Formula, side: _Side) -> Formula:
+    """Rewrite ``F a`` or (dually) ``G a``, ``a`` simplified; the rules for ``F`` are on the
+    right, those for ``G`` swap the operators."""
+    if side.pure(a):  # F e = e
+        return a
+    if a.kind == side.dual_op:
+        done = _simp_nested(a.children[0], side)
+        if done is not None:
+            return done
+    if a.kind == side.join:  # F(a & s) = F a & s
+        susp = [x for x in a.children if _suspendable(x)]
+        if susp:
+            rest = side.join_make(*(x for x in a.children if not _suspendable(x)))
+            return _simp(side.join_make(side.make(rest), *susp))
+    if a.kind == "X":  # F X a = X F a
+        return X(_simp(side.make(a.children[0])))
+    if a.kind == side.until:  # F(a U b) = F b
+        return _simp(side.make(a.children[1]))
+    if a.kind == side.weak:  # F(a M b) = F(a & b)
+        return _simp(side.make(side.join_make(*a.children)))
+    if a.kind == side.meet:  # F(a | F b) = F(a | b)
+        inner = [x.children[0] if x.kind == side.op else x for x in a.children]
+        if any(x.kind == side.op for x in a.children):
+            return _simp(side.make(side.meet_make(*inner)))
+    return side.make(a)
+
+
+def _simp_binary(k: str, a: Formula, b: Formula) -> Formula:
+    """Rewrite ``a U b``, ``a R b``, ``a W b`` or ``a M b``, ``a`` and ``b`` simplified."""
+    side = _UNTIL_SIDE.get(k)
+    if side is not None:
+        if side.pure(b):  # a U e = e, a R u = u
+            return b
+        if b.kind == side.op and b.children[0].kind != side.dual_op:  # a U F b = F b
+            return b
+    if a.kind == "X" and b.kind == "X":  # X a U X b = X(a U b)
+        return X(_simp(_BINARY[k](a.children[0], b.children[0])))
+    return _BINARY[k](a, b)
 
 
 @lru_cache(maxsize=65536)
@@ -202,82 +252,10 @@ def _simp(f: Formula) -> Formula:
         if _suspendable(c[0]):  # X s = s
             return c[0]
         return X(c[0])
-    if k == "F":
-        a = c[0]
-        if is_eventual(a):  # F e = e
-            return a
-        if a.kind == "G":
-            done = _simp_fg(a.children[0])
-            if done is not None:
-                return done
-        if a.kind == "and":  # F(a & s) = F a & s
-            susp = [x for x in a.children if _suspendable(x)]
-            if susp:
-                rest = And(*(x for x in a.children if not _suspendable(x)))
-                return _simp(And(F(rest), *susp))
-        if a.kind == "X":  # F X a = X F a
-            return X(_simp(F(a.children[0])))
-        if a.kind == "U":  # F(a U b) = F b
-            return _simp(F(a.children[1]))
-        if a.kind == "M":  # F(a M b) = F(a & b)
-            return _simp(F(And(*a.children)))
-        if a.kind == "or":  # F(a | F b) = F(a | b)
-            inner = [x.children[0] if x.kind == "F" else x for x in a.children]
-            if any(x.kind == "F" for x in a.children):
-                return _simp(F(Or(*inner)))
-        return F(a)
-    if k == "G":
-        a = c[0]
-        if is_universal(a):  # G u = u
-            return a
-        if a.kind == "F":
-            done = _simp_gf(a.children[0])
-            if done is not None:
-                return done
-        if a.kind == "or":  # G(a | s) = G a | s
-            susp = [x for x in a.children if _suspendable(x)]
-            if susp:
-                rest = Or(*(x for x in a.children if not _suspendable(x)))
-                return _simp(Or(G(rest), *susp))
-        if a.kind == "X":  # G X a = X G a
-            return X(_simp(G(a.children[0])))
-        if a.kind == "R":  # G(a R b) = G b
-            return _simp(G(a.children[1]))
-        if a.kind == "W":  # G(a W b) = G(a | b)
-            return _simp(G(Or(*a.children)))
-        if a.kind == "and":  # G(a & G b) = G(a & b)
-            inner = [x.children[0] if x.kind == "G" else x for x in a.children]
-            if any(x.kind == "G" for x in a.children):
-                return _simp(G(And(*inner)))
-        return G(a)
-    if k == "U":
-        a, b = c
-        if is_eventual(b):  # a U e = e
-            return b
-        if b.kind == "F" and not _is_fg(b):  # a U F b = F b
-            return b
-        if a.kind == "X" and b.kind == "X":  # X a U X b = X(a U b)
-            return X(_simp(U(a.children[0], b.children[0])))
-        return U(a, b)
-    if k == "R":
-        a, b = c
-        if is_universal(b):  # a R u = u
-            return b
-        if b.kind == "G" and not _is_gf(b):  # a R G b = G b
-            return b
-        if a.kind == "X" and b.kind == "X":
-            return X(_simp(R(a.children[0], b.children[0])))
-        return R(a, b)
-    if k == "W":
-        a, b = c
-        if a.kind == "X" and b.kind == "X":
-            return X(_simp(W(a.children[0], b.children[0])))
-        return W(a, b)
-    if k == "M":
-        a, b = c
-        if a.kind == "X" and b.kind == "X":
-            return X(_simp(M(a.children[0], b.children[0])))
-        return M(a, b)
+    if k in _SIDE:
+        return _simp_unary(c[0], _SIDE[k])
+    if k in _BINARY:
+        return _simp_binary(k, *c)
     if k == "and":
         return _merge_nary(c, conj=True)
     if k == "or":
