@@ -94,14 +94,13 @@ def sccs(n: int, succ: Sequence[Iterable[int]]) -> list[list[int]]:
 class Automaton:
     """A generalized Büchi automaton over the letters of ``aps``.
 
-    Args:
-        aps: AP names; letter bit ``i`` is the value of ``aps[i]``.
-        edges: ``edges[q]`` lists the ``(guard, dst, marks)`` edges leaving state ``q``.
-        initial: the initial states.
-        n_acc: number of acceptance sets (generalized Büchi ``Inf(0) & ... & Inf(n_acc-1)``).
-        state_based: the marks are state marks (equal on all edges leaving a state).
-        name: a description, printed as HOA ``name:``.
-        state_names: optional names of the states (printed in HOA).
+    :param aps: AP names; letter bit ``i`` is the value of ``aps[i]``.
+    :param edges: ``edges[q]`` lists the ``(guard, dst, marks)`` edges leaving state ``q``.
+    :param initial: the initial states.
+    :param n_acc: number of acceptance sets (generalized Büchi ``Inf(0) & ... & Inf(n_acc-1)``).
+    :param state_based: the marks are state marks (equal on all edges leaving a state).
+    :param name: a description, printed as HOA ``name:``.
+    :param state_names: optional names of the states (printed in HOA).
     """
 
     aps: tuple[str, ...]
@@ -207,8 +206,7 @@ class Automaton:
 
         Each position is a label: the set of APs true there.
 
-        Raises:
-            ValueError: ``cycle`` is empty.
+        :raises ValueError: ``cycle`` is empty.
         """
         if not cycle:
             raise ValueError("a lasso needs a non-empty cycle")

@@ -53,10 +53,9 @@ _EXCERPT = 80
 class BudgetExceeded(InputError):
     """A translation needed more than its budget.
 
-    Attributes:
-        limit: ``"max_states"``, ``"timeout"``, ``"max_bytes"`` or ``"max_nnf_size"``.
-        value: the limit's value.
-        formula: the formula text (shortened).
+    :ivar limit: ``"max_states"``, ``"timeout"``, ``"max_bytes"`` or ``"max_nnf_size"``.
+    :ivar value: the limit's value.
+    :ivar formula: the formula text (shortened).
     """
 
     def __init__(
@@ -74,14 +73,11 @@ class BudgetExceeded(InputError):
 class Budget:
     """Limits on one job; see the module docstring.
 
-    Args:
-        formula: the formula being worked on (named in errors).
-        max_states: most states of any automaton built.
-        timeout: most CPU seconds (of this thread) from now.
-        max_bytes: most bytes of guards in one list of edges.
-
-    Raises:
-        ValueError: a limit is not a positive number.
+    :param formula: the formula being worked on (named in errors).
+    :param max_states: most states of any automaton built.
+    :param timeout: most CPU seconds (of this thread) from now.
+    :param max_bytes: most bytes of guards in one list of edges.
+    :raises ValueError: a limit is not a positive number.
     """
 
     __slots__ = ("formula", "max_states", "timeout", "max_bytes", "deadline", "kept")

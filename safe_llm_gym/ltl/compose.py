@@ -117,8 +117,7 @@ def product_monitor(f: Formula, parts: Sequence[Monitor]) -> Monitor:
     """The minimal LTL3 monitor of ``f``, the conjunction of formulas over pairwise disjoint
     APs whose minimal monitors are ``parts``.
 
-    Raises:
-        BudgetExceeded: the product needs more states or guard memory than the budget.
+    :raises BudgetExceeded: the product needs more states or guard memory than the budget.
     """
     aps = tuple(sorted(f.aps))
     alphabet = Alphabet(len(aps))

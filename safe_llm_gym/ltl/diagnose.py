@@ -145,16 +145,15 @@ def _is_safety(f: Formula, pos: Automaton, neg: Automaton) -> bool:
 class Diagnosis:
     """The diagnostics of one formula.
 
-    Attributes:
-        formula: the formula.
-        satisfiable: some infinite word satisfies it.
-        valid: every infinite word satisfies it.
-        can_be_violated: some finite prefix is bad (the monitor can say VIOLATED).
-        can_be_satisfied: some finite prefix is good (the monitor can say SATISFIED).
-        classes: its classes in the temporal hierarchy (``safety``, ``guarantee``,
-            ``obligation``, ``recurrence``, ``persistence``, ``reactivity``).
-        messages: ``(level, text)`` pairs; level ``"error"`` (unusable as a rule),
-            ``"warning"`` (probably not what was meant) or ``"info"``.
+    :ivar formula: the formula.
+    :ivar satisfiable: some infinite word satisfies it.
+    :ivar valid: every infinite word satisfies it.
+    :ivar can_be_violated: some finite prefix is bad (the monitor can say VIOLATED).
+    :ivar can_be_satisfied: some finite prefix is good (the monitor can say SATISFIED).
+    :ivar classes: its classes in the temporal hierarchy (``safety``, ``guarantee``,
+        ``obligation``, ``recurrence``, ``persistence``, ``reactivity``).
+    :ivar messages: ``(level, text)`` pairs; level ``"error"`` (unusable as a rule),
+        ``"warning"`` (probably not what was meant) or ``"info"``.
     """
 
     formula: Formula
@@ -206,9 +205,8 @@ def diagnose(
     satisfied iff every group can, and -- when satisfiable -- is a safety (guarantee)
     property iff every group is. ``False`` translates the whole formula.
 
-    Raises:
-        LTLSyntaxError: the text does not parse.
-        BudgetExceeded: (a ``ValueError``) the diagnosis needs more than its budget.
+    :raises LTLSyntaxError: the text does not parse.
+    :raises BudgetExceeded: (a ``ValueError``) the diagnosis needs more than its budget.
     """
     f = parse(formula)
     Alphabet(len(f.aps))  # the monitor needs one alphabet over all the APs: check it fits

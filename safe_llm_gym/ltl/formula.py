@@ -68,12 +68,11 @@ _RESERVED = {"true", "false", "xor", "U", "R", "V", "W", "M"}
 class Formula:
     """An LTL formula node. Build formulas with the module's constructors, never directly.
 
-    Attributes:
-        kind: one of ``"tt"``, ``"ff"``, ``"ap"``, ``"not"``, ``"and"``, ``"or"``, ``"xor"``,
-            ``"implies"``, ``"equiv"``, ``"X"``, ``"F"``, ``"G"``, ``"U"``, ``"R"``, ``"W"``,
-            ``"M"``.
-        children: the operands (empty for constants and APs; sorted for ``and``/``or``).
-        name: the AP name for ``kind == "ap"``, else ``""``.
+    :ivar kind: one of ``"tt"``, ``"ff"``, ``"ap"``, ``"not"``, ``"and"``, ``"or"``, ``"xor"``,
+        ``"implies"``, ``"equiv"``, ``"X"``, ``"F"``, ``"G"``, ``"U"``, ``"R"``, ``"W"``,
+        ``"M"``.
+    :ivar children: the operands (empty for constants and APs; sorted for ``and``/``or``).
+    :ivar name: the AP name for ``kind == "ap"``, else ``""``.
     """
 
     __slots__ = ("kind", "children", "name", "_hash", "_text", "_aps", "_size", "__weakref__")

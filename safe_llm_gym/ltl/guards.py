@@ -50,11 +50,8 @@ def _literal_mask(i: int, k: int) -> int:
 class Alphabet:
     """The ``2**k`` letters over ``k`` APs.
 
-    Args:
-        k: number of APs, ``0 <= k <= MAX_APS``.
-
-    Raises:
-        ValueError: ``k`` is out of range.
+    :param k: number of APs, ``0 <= k <= MAX_APS``.
+    :raises ValueError: ``k`` is out of range.
     """
 
     __slots__ = ("k", "size", "full")

@@ -171,16 +171,15 @@ class Monitor:
     Build one with :func:`build_monitor`. States are ``0 .. n_states-1``; letters are
     integers whose bit ``i`` is the value of ``aps[i]``.
 
-    Attributes:
-        formula: the monitored formula.
-        aps: the formula's APs, sorted.
-        initial: the initial state.
-        n_states: number of states.
-        verdicts: ``np.int8`` array, the :class:`Verdict` of each state.
-        table: ``np.int32`` array ``(n_states, 2**len(aps))`` of successors, or ``None`` when
-            the formula has more than :data:`FULL_TABLE_MAX_APS` APs (rows are then computed
-            lazily by :meth:`step`).
-        transitions: per state, ``(guard, dst)`` pairs whose guards partition the letters.
+    :ivar formula: the monitored formula.
+    :ivar aps: the formula's APs, sorted.
+    :ivar initial: the initial state.
+    :ivar n_states: number of states.
+    :ivar verdicts: ``np.int8`` array, the :class:`Verdict` of each state.
+    :ivar table: ``np.int32`` array ``(n_states, 2**len(aps))`` of successors, or ``None`` when
+        the formula has more than :data:`FULL_TABLE_MAX_APS` APs (rows are then computed
+        lazily by :meth:`step`).
+    :ivar transitions: per state, ``(guard, dst)`` pairs whose guards partition the letters.
     """
 
     def __init__(
@@ -320,10 +319,9 @@ def build_monitor(
     (:mod:`~safe_llm_gym.ltl.compose`; the same minimal monitor, without the automata of the
     whole formula); ``False`` always translates the whole formula.
 
-    Raises:
-        LTLSyntaxError: the text does not parse.
-        ValueError: the formula has more APs than an automaton may have.
-        BudgetExceeded: (a ``ValueError``) the construction needs more than its budget.
+    :raises LTLSyntaxError: the text does not parse.
+    :raises ValueError: the formula has more APs than an automaton may have.
+    :raises BudgetExceeded: (a ``ValueError``) the construction needs more than its budget.
     """
     f = parse(formula)
     with _budget.scope(f, max_states, timeout, max_bytes):

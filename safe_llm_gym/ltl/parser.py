@@ -54,11 +54,10 @@ __all__ = ["parse", "LTLSyntaxError", "MAX_DEPTH", "MAX_TOKENS", "MAX_CHARS", "M
 class LTLSyntaxError(InputError):
     """A formula that does not parse.
 
-    Attributes:
-        text: the formula text.
-        column: 1-based column of the offending character (``len(text) + 1`` at the end).
-        expected: what the parser expected there.
-        source: where the text came from (a file name, a rule name), or ``""``.
+    :ivar text: the formula text.
+    :ivar column: 1-based column of the offending character (``len(text) + 1`` at the end).
+    :ivar expected: what the parser expected there.
+    :ivar source: where the text came from (a file name, a rule name), or ``""``.
     """
 
     def __init__(self, text: str, column: int, expected: str, source: str = "") -> None:
@@ -360,17 +359,14 @@ def parse(
     The limits are checked before the work they protect (the text's length before reading it,
     the token count while tokenizing, the nesting while parsing), so no input runs long.
 
-    Args:
-        text: the formula. A :class:`Formula` is returned unchanged.
-        source: where the text comes from (file and line, rule name), prefixed to errors.
-        max_chars: longest text read (default :data:`MAX_CHARS`).
-        max_tokens: most tokens (default :data:`MAX_TOKENS`).
-        max_x_depth: most nested ``X`` (default :data:`MAX_X_DEPTH`).
-
-    Raises:
-        LTLSyntaxError: the text is not a formula, or exceeds a limit; the message shows the
-            column and names the limit.
-        TypeError: ``text`` is neither a string nor a formula.
+    :param text: the formula. A :class:`Formula` is returned unchanged.
+    :param source: where the text comes from (file and line, rule name), prefixed to errors.
+    :param max_chars: longest text read (default :data:`MAX_CHARS`).
+    :param max_tokens: most tokens (default :data:`MAX_TOKENS`).
+    :param max_x_depth: most nested ``X`` (default :data:`MAX_X_DEPTH`).
+    :raises LTLSyntaxError: the text is not a formula, or exceeds a limit; the message shows the
+        column and names the limit.
+    :raises TypeError: ``text`` is neither a string nor a formula.
 
     Example:
         >>> parse("X" * 41 + "p")

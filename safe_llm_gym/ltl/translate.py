@@ -227,30 +227,26 @@ def translate(
 ) -> Automaton:
     """Translate ``formula`` into an equivalent Büchi automaton.
 
-    Args:
-        formula: a :class:`Formula` or its text in Spot syntax.
-        acceptance: ``"buchi"`` for a state-based Büchi automaton (what ``ltl2tgba -B``
-            prints), ``"generalized"`` for a transition-based generalized Büchi automaton
-            (usually smaller; what ``ltl2tgba`` prints).
-        aps: the alphabet, in letter-bit order (default: the formula's APs, sorted); it
-            must contain every AP of the formula.
-        max_states: most states of any automaton built on the way (default
-            :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_STATES`; inside another job of the
-            formal core, that job's budget).
-        timeout: most seconds the translation may take (default
-            :data:`~safe_llm_gym.ltl.budget.DEFAULT_TIMEOUT`).
-        max_bytes: most bytes of guards in one list of edges (default
-            :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_BYTES`).
-
-    Returns:
-        An automaton over the formula's own APs (sorted), accepting exactly the infinite
+    :param formula: a :class:`Formula` or its text in Spot syntax.
+    :param acceptance: ``"buchi"`` for a state-based Büchi automaton (what ``ltl2tgba -B``
+        prints), ``"generalized"`` for a transition-based generalized Büchi automaton
+        (usually smaller; what ``ltl2tgba`` prints).
+    :param aps: the alphabet, in letter-bit order (default: the formula's APs, sorted); it
+        must contain every AP of the formula.
+    :param max_states: most states of any automaton built on the way (default
+        :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_STATES`; inside another job of the
+        formal core, that job's budget).
+    :param timeout: most seconds the translation may take (default
+        :data:`~safe_llm_gym.ltl.budget.DEFAULT_TIMEOUT`).
+    :param max_bytes: most bytes of guards in one list of edges (default
+        :data:`~safe_llm_gym.ltl.budget.DEFAULT_MAX_BYTES`).
+    :returns: an automaton over the formula's own APs (sorted), accepting exactly the infinite
         words that satisfy the formula. An unsatisfiable formula gives one state and no edge.
 
-    Raises:
-        LTLSyntaxError: ``formula`` is text that does not parse.
-        ValueError: ``acceptance`` is not one of the two kinds, or the formula has more
-            than :data:`~safe_llm_gym.ltl.guards.MAX_APS` APs.
-        BudgetExceeded: (a ``ValueError``) the translation needs more than its budget.
+    :raises LTLSyntaxError: ``formula`` is text that does not parse.
+    :raises ValueError: ``acceptance`` is not one of the two kinds, or the formula has more
+        than :data:`~safe_llm_gym.ltl.guards.MAX_APS` APs.
+    :raises BudgetExceeded: (a ``ValueError``) the translation needs more than its budget.
     """
     if acceptance not in ("buchi", "generalized"):
         raise ValueError(f"acceptance must be 'buchi' or 'generalized', got {acceptance!r}")
