@@ -43,6 +43,7 @@ from .formula import Formula, Not
 from .guards import Alphabet
 from .parser import parse
 from .translate import translate
+from .worklist import Worklist
 
 __all__ = ["Verdict", "Monitor", "build_monitor", "violation_monitor", "FULL_TABLE_MAX_APS"]
 
@@ -101,14 +102,10 @@ def _subset_product(
     start = tuple(
         frozenset(q for q in a.initial if q in live) for a, live in zip(auts, lives, strict=True)
     )
-    ids = {start: 0}
-    order = [start]
+    work = Worklist([start])
     trans: _Symbolic = []
     budget = _budget.current()
-    i = 0
-    while i < len(order):
-        budget.states(len(order))
-        subsets = order[i]
+    for subsets in work:
         edges_of = [
             [(g, d) for q in sub for g, d, _ in a.edges[q] if d in live]
             for a, sub, live in zip(auts, subsets, lives, strict=False)
@@ -116,16 +113,11 @@ def _subset_product(
         atoms = _atoms((g for es in edges_of for g, _ in es), alphabet.full)
         out: dict[int, int] = {}
         for atom in atoms:
-            succ = tuple(frozenset(d for g, d in es if g & atom) for es in edges_of)
-            if succ not in ids:
-                ids[succ] = len(order)
-                order.append(succ)
-            dst = ids[succ]
+            dst = work.id(tuple(frozenset(d for g, d in es if g & atom) for es in edges_of))
             out[dst] = out.get(dst, 0) | atom
         budget.keep(len(out), alphabet.size)
         trans.append([(g, d) for d, g in out.items()])
-        i += 1
-    return trans, [output(s) for s in order]
+    return trans, [output(s) for s in work.keys]
 
 
 def _minimise(
@@ -179,16 +171,15 @@ class Monitor:
     Build one with :func:`build_monitor`. States are ``0 .. n_states-1``; letters are
     integers whose bit ``i`` is the value of ``aps[i]``.
 
-    Attributes:
-        formula: the monitored formula.
-        aps: the formula's APs, sorted.
-        initial: the initial state.
-        n_states: number of states.
-        verdicts: ``np.int8`` array, the :class:`Verdict` of each state.
-        table: ``np.int32`` array ``(n_states, 2**len(aps))`` of successors, or ``None`` when
-            the formula has more than :data:`FULL_TABLE_MAX_APS` APs (rows are then computed
-            lazily by :meth:`step`).
-        transitions: per state, ``(guard, dst)`` pairs whose guards partition the letters.
+    :ivar formula: the monitored formula.
+    :ivar aps: the formula's APs, sorted.
+    :ivar initial: the initial state.
+    :ivar n_states: number of states.
+    :ivar verdicts: ``np.int8`` array, the :class:`Verdict` of each state.
+    :ivar table: ``np.int32`` array ``(n_states, 2**len(aps))`` of successors, or ``None`` when
+        the formula has more than :data:`FULL_TABLE_MAX_APS` APs (rows are then computed
+        lazily by :meth:`step`).
+    :ivar transitions: per state, ``(guard, dst)`` pairs whose guards partition the letters.
     """
 
     def __init__(
@@ -328,10 +319,9 @@ def build_monitor(
     (:mod:`~safe_llm_gym.ltl.compose`; the same minimal monitor, without the automata of the
     whole formula); ``False`` always translates the whole formula.
 
-    Raises:
-        LTLSyntaxError: the text does not parse.
-        ValueError: the formula has more APs than an automaton may have.
-        BudgetExceeded: (a ``ValueError``) the construction needs more than its budget.
+    :raises LTLSyntaxError: the text does not parse.
+    :raises ValueError: the formula has more APs than an automaton may have.
+    :raises BudgetExceeded: (a ``ValueError``) the construction needs more than its budget.
     """
     f = parse(formula)
     with _budget.scope(f, max_states, timeout, max_bytes):
