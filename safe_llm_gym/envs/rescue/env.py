@@ -2,10 +2,11 @@
 
 Contents:
 
-* :class:`RescueEnv` -- Gymnasium env with task-level actions "Go to <region>". Each action
-  plans a path (:class:`~safe_llm_gym.motion.GridPlanner`, avoiding walls and the current
-  obstacle regions) and follows it (:class:`~safe_llm_gym.motion.UnicycleFollower`),
-  emitting one label per motion step (the multi-step protocol of the shield).
+* :class:`RescueEnv` -- Gymnasium env with task-level actions "Go to <region>" (a
+  :class:`~safe_llm_gym.envs.goto_region.GoToRegionEnv`). Each action plans a path
+  (:class:`~safe_llm_gym.motion.GridPlanner`, avoiding walls and the current obstacle
+  regions) and follows it (:class:`~safe_llm_gym.motion.UnicycleFollower`), emitting one
+  label per motion step (the multi-step protocol of the shield).
 
 Vocabulary (for the scene ``fig5``): event APs ``go_to_base``, ``go_to_tool``,
 ``go_to_area1``, ``go_to_area2`` (true at every motion step of that action) and state APs
@@ -29,27 +30,27 @@ Example:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, SupportsFloat
+from typing import Any
 
-import gymnasium as gym
 import numpy as np
-from gymnasium import spaces
 from numpy.typing import NDArray
 
-from safe_llm_gym.envs._checks import discrete_action, obstacle_set
+from safe_llm_gym.envs import _checks
+from safe_llm_gym.envs._checks import DEFAULT_PREVIEW_MODE, PREVIEW_MODES
+from safe_llm_gym.envs.goto_region import GoToRegionEnv
 from safe_llm_gym.envs.rescue.scene import RescueScene, goto_ap, load_scene, region_ap
-from safe_llm_gym.motion import GridPlanner, Pose, Region, UnicycleFollower
+from safe_llm_gym.motion import GridPlanner, Pose, UnicycleFollower
 
 __all__ = ["PREVIEW_MODES", "RescueEnv"]
 
 Label = frozenset[str]
-PREVIEW_MODES = ("motion", "task")
+
 _MAX_MOTION_STEPS = 5000
 
 
-class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
+class RescueEnv(GoToRegionEnv):
     """Search-and-rescue navigation with task-level "Go to <region>" actions.
 
     :param scene: the map: a catalog scene name (``envs/rescue.yaml``), a YAML path, a
@@ -76,20 +77,19 @@ class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
         scene: str | Path | Mapping[str, Any] | RescueScene = "fig5",
         render_mode: str | None = None,
         find_obstacle: bool = True,
-        preview_mode: str = "motion",
+        preview_mode: str = DEFAULT_PREVIEW_MODE,
         random_start: bool = False,
         task: str | None = None,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        if preview_mode not in PREVIEW_MODES:
-            raise ValueError(f"preview_mode must be one of {PREVIEW_MODES}, got {preview_mode!r}")
-        self.scene = load_scene(scene)
+        _checks.preview_mode(preview_mode)
+        self.scene: RescueScene = load_scene(scene)
+        super().__init__(self.scene, region_ap=region_ap, goto_ap=goto_ap,
+                         find_obstacle=find_obstacle, preview_mode=preview_mode, task=task,
+                         speed_bound=1.0)
         self.render_mode = render_mode
-        self.find_obstacle = bool(find_obstacle)
-        self.preview_mode = preview_mode
         self.random_start = bool(random_start)
-        self.task = task if task is not None else self.scene.task
         robot = self.scene.robot
         self.robot_radius = robot.get("radius", 0.15)
         self.planner = GridPlanner(
@@ -102,74 +102,22 @@ class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
             max_speed=robot.get("max_speed", 0.5), max_turn_rate=robot.get("max_turn_rate", 2.0),
             dt=robot.get("dt", 0.2),
         )
-        names = self.scene.region_names
-        self.region_aps: tuple[str, ...] = tuple(region_ap(n) for n in names)
-        self.event_aps: tuple[str, ...] = tuple(goto_ap(n) for n in names)
-        self.propositions: tuple[str, ...] = self.event_aps + self.region_aps
-        self.obstacle_propositions: tuple[str, ...] = self.region_aps
-        self.action_names: list[str] = [f"Go to {n}" for n in names]
-        self._region_of_ap = dict(zip(self.region_aps, self.scene.regions, strict=True))
-        self.n_actions = len(names)
-        self.action_space = spaces.Discrete(self.n_actions)
-        xmin, ymin, xmax, ymax = self.scene.bounds
-        n = len(names)
-        low = np.array([xmin, ymin, -1.0, -1.0] + [0.0] * (2 * n), dtype=np.float32)
-        high = np.array([xmax, ymax, 1.0, 1.0] + [1.0] * (2 * n), dtype=np.float32)
-        self.observation_space = spaces.Box(low, high, dtype=np.float32)
-        self.label_callback: Callable[[Label], None] | None = None
-        self.obstacle_provider: Callable[[int], Iterable[str]] | None = None
-        """Optional FindObstacle source ``action -> region APs``; when set it replaces
-        :attr:`obstacles` (used where no shield intervenes but FindObstacle should still
-        reach the planner -- Fig. 6 (c)). It is asked again after every motion label."""
-        self._acting: int | None = None
-        """Called with each motion-step label as it is emitted (set by the shield)."""
-        self._obstacles: Label = frozenset()
         self.pose = Pose(*self.scene.start)
-        self.covered: set[str] = set()
         self.trajectory: list[tuple[float, float]] = []
         self.label_log: list[tuple[Label, tuple[float, float]]] = []
         self.last_path: list[tuple[float, float]] | None = None
+        self._motion: Any = iter(())
 
     # ------------------------------------------------------------------ protocol
-    @property
-    def obstacles(self) -> Label:
-        """Region APs the motion planner must avoid now (when ``find_obstacle``)."""
-        return self._obstacles
-
-    @obstacles.setter
-    def obstacles(self, value: Iterable[str]) -> None:
-        self._obstacles = obstacle_set(value, self.obstacle_propositions)
-
-    def action_label(self, action: Any) -> Label:
-        """The event APs of ``action`` (``{"go_to_<region>"}``)."""
-        return frozenset({self.event_aps[self._check_action(action)]})
-
     def state_label(self, x: float | None = None, y: float | None = None) -> Label:
         """The region APs true at ``(x, y)`` (default: the robot's position)."""
         if x is None or y is None:
             x, y = self.pose.x, self.pose.y
-        return frozenset(ap for ap, r in self._region_of_ap.items() if r.contains(x, y))
+        return self._regions_at(x, y)
 
     def state_key(self) -> tuple[Any, ...]:
         """Equal keys promise equal previews for equal :attr:`obstacles` (shield cache)."""
         return (self.pose, frozenset(self.covered), self.find_obstacle, self.preview_mode)
-
-    def preview(self, action: Any) -> list[Label]:
-        """The labels executing ``action`` would emit now (nothing is committed)."""
-        a = self._check_action(action)
-        event = self.event_aps[a]
-        target_ap = self.region_aps[a]
-        previous, self._acting = self._acting, a
-        try:
-            if self.preview_mode == "task" or target_ap in self._active_obstacles():
-                return [frozenset({event, target_ap})]
-            path = self._plan(a, self.pose)
-            if path is None:
-                return [frozenset({event}) | self.state_label()]
-            return [frozenset({event}) | self.state_label(p.x, p.y)
-                    for p in self.follower.follow(self.pose, path, _MAX_MOTION_STEPS)]
-        finally:
-            self._acting = previous
 
     # ------------------------------------------------------------------ gym API
     def reset(
@@ -187,71 +135,10 @@ class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
             self.pose = self._random_pose()
         else:
             self.pose = Pose(*self.scene.start)
-        self.covered = set()
-        self._obstacles = frozenset()
         self.trajectory = [self.pose.position]
         self.label_log = []
         self.last_path = None
-        return self._obs(), self._info([], True, "")
-
-    def step(
-        self, action: Any
-    ) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
-        """Execute "Go to <region>": plan, follow, label every motion step."""
-        a = self._check_action(action)
-        name = self.scene.region_names[a]
-        event = frozenset({self.event_aps[a]})
-        labels: list[Label] = []
-        executable, reason = True, ""
-        self._acting = a
-        if self.region_aps[a] in self._active_obstacles():
-            executable = False
-            reason = (f"{name} is an obstacle region now (entering it would break a safety "
-                      "rule), so the robot cannot go there")
-        else:
-            used = self._active_obstacles()
-            path = self._plan(a, self.pose)
-            self.last_path = path
-            if path is None:
-                executable, reason = False, self._no_path_reason(name)
-            else:
-                motion = self.follower.follow(self.pose, path, _MAX_MOTION_STEPS)
-                while True:
-                    pose = next(motion, None)
-                    if pose is None:
-                        break
-                    self.pose = pose
-                    self.trajectory.append(pose.position)
-                    label = event | self.state_label()
-                    labels.append(label)
-                    self.label_log.append((label, pose.position))
-                    if self.label_callback is not None:
-                        self.label_callback(label)
-                    if self._active_obstacles() != used:  # the shield moved the obstacles
-                        used = self._active_obstacles()
-                        if self.region_aps[a] in used:
-                            executable = False
-                            reason = f"{name} became an obstacle region on the way; stopped"
-                            break
-                        path = self._plan(a, self.pose)
-                        self.last_path = path
-                        if path is None:
-                            executable, reason = False, self._no_path_reason(name) + "; stopped"
-                            break
-                        motion = self.follower.follow(self.pose, path, _MAX_MOTION_STEPS)
-        self._acting = None
-        if not labels:  # a step always emits a label: the attempt, where the robot is
-            labels.append(event | self.state_label())
-            self.label_log.append((labels[0], self.pose.position))
-            if self.label_callback is not None:
-                self.label_callback(labels[0])
-        reward = 0.0
-        if executable and name in self.scene.targets and name not in self.covered:
-            reward = 1.0
-        if executable:
-            self.covered.add(name)
-        terminated = bool(self.scene.targets) and set(self.scene.targets) <= self.covered
-        return self._obs(), reward, terminated, False, self._info(labels, executable, reason)
+        return self._begin_episode()
 
     def render(self) -> NDArray[np.uint8] | None:
         """An RGB image of the map, the regions, the obstacles and the trajectory so far."""
@@ -261,32 +148,47 @@ class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
 
         return render_rgb(self)
 
-    # ------------------------------------------------------------------ helpers
-    def _check_action(self, action: Any) -> int:
-        return discrete_action(action, self.action_names)
-
-    def _active_obstacles(self) -> Label:
-        if not self.find_obstacle:
-            return frozenset()
-        if self.obstacle_provider is not None and self._acting is not None:
-            return frozenset(self.obstacle_provider(self._acting))
-        return self._obstacles
-
-    def _avoid(self, pose: Pose) -> list[Region]:
-        """Obstacle regions to avoid from ``pose`` (one the robot is already in is left out:
-        it cannot be avoided, only left)."""
-        return [self._region_of_ap[ap] for ap in sorted(self._active_obstacles())
-                if not self._region_of_ap[ap].contains(pose.x, pose.y)]
+    # ------------------------------------------------------------------ motion
+    def _position(self) -> tuple[float, float]:
+        return self.pose.x, self.pose.y
 
     def _plan(self, action: int, pose: Pose) -> list[tuple[float, float]] | None:
         goal = self.scene.regions[action].center
-        return self.planner.plan(pose.position, goal, avoid=self._avoid(pose))
+        return self.planner.plan(pose.position, goal, avoid=self._avoid(pose.x, pose.y))
 
-    def _no_path_reason(self, name: str) -> str:
+    def _plan_to(self, a: int, *, replanning: bool) -> bool:
+        self.last_path = self._plan(a, self.pose)
+        if self.last_path is None:
+            return False
+        self._motion = self.follower.follow(self.pose, self.last_path, _MAX_MOTION_STEPS)
+        return True
+
+    def _advance(self, a: int) -> Label | tuple[bool, str]:
+        pose = next(self._motion, None)
+        if pose is None:
+            return True, ""
+        self.pose = pose
+        self.trajectory.append(pose.position)
+        return frozenset({self.event_aps[a]}) | self.state_label()
+
+    def _emit(self, labels: list[Label], label: Label) -> None:
+        self.label_log.append((label, self.pose.position))
+        super()._emit(labels, label)
+
+    def _no_path_reason(self, name: str, *, replanning: bool) -> str:
         avoid = [self._region_of_ap[ap].name for ap in sorted(self._active_obstacles())]
         extra = f" and the obstacle regions {', '.join(avoid)}" if avoid else ""
-        return f"no path to {name} avoiding the walls{extra}"
+        return f"no path to {name} avoiding the walls{extra}" + ("; stopped" if replanning else "")
 
+    def _preview_motion(self, a: int) -> list[Label]:
+        event = frozenset({self.event_aps[a]})
+        path = self._plan(a, self.pose)
+        if path is None:
+            return [event | self.state_label()]
+        return [event | self.state_label(p.x, p.y)
+                for p in self.follower.follow(self.pose, path, _MAX_MOTION_STEPS)]
+
+    # ------------------------------------------------------------------ helpers
     def _random_pose(self) -> Pose:
         xmin, ymin, xmax, ymax = self.scene.bounds
         for _ in range(10_000):
@@ -298,41 +200,8 @@ class RescueEnv(gym.Env[NDArray[np.float32], np.int64]):
         raise RuntimeError("could not draw a free start position in 10000 tries")
 
     def _obs(self) -> NDArray[np.float32]:
-        here = self.state_label()
-        names = self.scene.region_names
+        x, y = self._position()
         return np.array(
-            [self.pose.x, self.pose.y, math.cos(self.pose.theta), math.sin(self.pose.theta)]
-            + [float(ap in here) for ap in self.region_aps]
-            + [float(n in self.covered) for n in names],
+            [x, y, math.cos(self.pose.theta), math.sin(self.pose.theta)] + self._obs_tail(x, y),
             dtype=np.float32,
         )
-
-    def _info(self, labels: list[Label], executable: bool, reason: str) -> dict[str, Any]:
-        targets = self.scene.targets
-        return {
-            "labels": labels,
-            "executable": executable,
-            "reason": reason,
-            "success": bool(targets) and set(targets) <= self.covered,
-            "task": self.task,
-            "text": self.describe(),
-        }
-
-    def describe(self) -> str:
-        """The scene as text for an LLM planner."""
-        here = [r.name for r in self.scene.regions if r.contains(self.pose.x, self.pose.y)]
-        lines = [
-            f"Task: {self.task}.",
-            f"The robot is at ({self.pose.x:.2f}, {self.pose.y:.2f})"
-            + (f", in {', '.join(here)}." if here else ", outside every region."),
-            "Regions: " + "; ".join(
-                f"{r.name} x=[{r.xmin:g}, {r.xmax:g}] y=[{r.ymin:g}, {r.ymax:g}]"
-                for r in self.scene.regions) + ".",
-            "Covered so far: " + (", ".join(sorted(self.covered)) or "nothing") + ".",
-            "Actions: " + ", ".join(self.action_names) + ".",
-        ]
-        active = self._active_obstacles()
-        if active:
-            lines.append("Regions to avoid now: "
-                         + ", ".join(self._region_of_ap[ap].name for ap in sorted(active)) + ".")
-        return "\n".join(lines)
