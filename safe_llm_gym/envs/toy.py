@@ -90,20 +90,19 @@ class _State:
 class ToyWorld(gym.Env[npt.NDArray[np.float32], np.int64]):
     """A grid with named rectangular regions, graspable objects and openable chests.
 
-    Args:
-        size: ``(width, height)`` of the grid.
-        regions: region name -> ``(x0, y0, x1, y1)`` inclusive cell rectangle.
-        objects: object name -> region it starts in.
-        chests: chest name -> ``{"region": str, "holds": [objects], "open": bool}``; an object
-            in a closed chest cannot be grabbed.
-        walls: cells the robot cannot enter.
-        start: region the robot starts in (its first cell).
-        goal: state APs that must all hold for success (the episode then terminates).
-        task: the task in words (``info["task"]``).
-        motion: ``"steps"`` (multi-step go-to actions, one label per cell) or ``"jump"``
-            (a go-to emits one label on arrival; cheapest).
-        hands: how many objects the robot can hold.
-        render_mode: ``None`` or ``"ansi"``.
+    :param size: ``(width, height)`` of the grid.
+    :param regions: region name -> ``(x0, y0, x1, y1)`` inclusive cell rectangle.
+    :param objects: object name -> region it starts in.
+    :param chests: chest name -> ``{"region": str, "holds": [objects], "open": bool}``; an
+        object in a closed chest cannot be grabbed.
+    :param walls: cells the robot cannot enter.
+    :param start: region the robot starts in (its first cell).
+    :param goal: state APs that must all hold for success (the episode then terminates).
+    :param task: the task in words (``info["task"]``).
+    :param motion: ``"steps"`` (multi-step go-to actions, one label per cell) or ``"jump"``
+        (a go-to emits one label on arrival; cheapest).
+    :param hands: how many objects the robot can hold.
+    :param render_mode: ``None`` or ``"ansi"``.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}

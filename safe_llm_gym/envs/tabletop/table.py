@@ -6,7 +6,7 @@ Contents:
   end-effector speed), compiled from the ``table:`` block of ``envs/tabletop.yaml``; it owns
   the AP vocabulary, the skills, the motion layer and the labels.
 * :data:`TState` -- the dynamic state ``(ee, holding, positions, found)``, hashable.
-* :class:`TableError` (a ``ValueError``).
+* :class:`TableError` (an :class:`~safe_llm_gym.errors.InputError`, so a ``ValueError``).
 
 Skills (the paper's Go/Find/Grab/Place), one Discrete action each:
 
@@ -40,6 +40,7 @@ import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
+from safe_llm_gym.errors import InputError
 from safe_llm_gym.motion import GridPlanner, Region
 
 __all__ = ["TState", "Table", "TableError"]
@@ -55,21 +56,21 @@ def _pt(x: float, y: float) -> Point:
     return (round(float(x), _NDIGITS), round(float(y), _NDIGITS))
 
 
-class TableError(ValueError):
+class TableError(InputError):
     """A malformed table description; the message names the entry and the fix."""
 
 
 class Table:
     """A compiled table layout (static); see the module docstring for the model.
 
-    Parameters:
-        bounds: ``(xmin, ymin, xmax, ymax)`` of the table plane (m).
-        areas: area name -> ``(xmin, ymin, xmax, ymax)``; names end in ``_area``.
-        objects: object name -> start position ``(x, y)``.
-        home: the end effector's home position.
-        step_size: distance the end effector covers per motion step (speed × dt, m).
-        resolution: grid resolution of the motion planner (m).
-        avoid_margin: clearance the planner keeps from obstacle areas (m).
+    :param bounds: ``(xmin, ymin, xmax, ymax)`` of the table plane (m).
+    :param areas: area name -> ``(xmin, ymin, xmax, ymax)``; names end in ``_area``.
+    :param objects: object name -> start position ``(x, y)``.
+    :param home: the end effector's home position.
+    :param step_size: distance the end effector covers per motion step (speed × dt, m).
+    :param resolution: grid resolution of the motion planner (m).
+    :param avoid_margin: clearance the planner keeps from obstacle areas (m).
+    :raises TableError: a malformed layout (the message names the entry).
     """
 
     def __init__(
@@ -126,8 +127,7 @@ class Table:
             areas: {red_area: [x0, y0, x1, y1], ...}
             objects: {red_box: [x, y], ...}
 
-        Raises:
-            TableError: missing keys or malformed entries.
+        :raises TableError: missing keys or malformed entries.
         """
         if not isinstance(data, Mapping):
             raise TableError(f"table: expected a mapping, got {type(data).__name__}")
@@ -158,8 +158,7 @@ class Table:
     def action_index(self, name: str) -> int:
         """Index of an action by name (``"go_to_red_area"``; ``"Go to red area"`` too).
 
-        Raises:
-            ValueError: no such action (the closest names are suggested).
+        :raises ValueError: no such action (the closest names are suggested).
         """
         key = "_".join(name.strip().lower().replace("<", " ").replace(">", " ").split())
         if key in self._action_index:
