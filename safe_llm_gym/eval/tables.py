@@ -11,7 +11,7 @@
   the rescue world's Fig. 6 (:data:`safe_llm_gym.envs.rescue.fig6.CONDITIONS`). CheckSafety
   on = the supervised agent with the shield in ``feedback`` mode; off = the text agent with
   the shield in ``monitor`` mode; FindObstacle's obstacles reach the motion planner or not by
-  a world keyword (the tabletop's ``obstacle_source="ltl"`` / ``"none"``). CheckSafety judges
+  the worlds' keyword ``find_obstacle=True`` / ``False``. CheckSafety judges
   plan steps (``preview_mode="task"``), as in the paper, so without FindObstacle the motion
   can still break a rule; ``preview_mode="motion"`` shows what previewing every motion step
   adds.
@@ -143,12 +143,10 @@ def table2_spec(
     :param supervised: the agent when CheckSafety is on (run with ``shield_mode="feedback"``).
     :param text: the agent when it is off (rules as text; ``shield_mode="monitor"``).
     :param prefix: the env ids to take (e.g. ``SafeLLM/Rescue-`` for the rescue world).
-    :param obstacles_on: the world keywords with FindObstacle's obstacles honoured (default:
-        the tabletop's ``{"obstacle_source": "ltl", "find_obstacle": True}``: the world
-        honours obstacles and the shield computes them even without CheckSafety; the rescue
-        world's is ``{"find_obstacle": True}``).
-    :param obstacles_off: the keywords without (default ``{"obstacle_source": "none",
-        "find_obstacle": False}``).
+    :param obstacles_on: the world keywords with FindObstacle's obstacles honoured (default
+        ``{"find_obstacle": True}``, the same in every world: the world honours obstacles and
+        the shield computes them even without CheckSafety).
+    :param obstacles_off: the keywords without (default ``{"find_obstacle": False}``).
     :param preview_mode: the worlds' ``preview_mode`` in every condition: ``"task"`` (the
         paper's CheckSafety judges each plan step where it ends), ``"motion"`` (it previews
         every motion step, so it also refuses a path that breaks a rule), ``None`` (the
@@ -158,8 +156,8 @@ def table2_spec(
         >>> from safe_llm_gym.eval.agents import resolve_agent
         >>> spec = table2_spec(resolve_agent("search-safe"), resolve_agent("search-blind"),
         ...                    tasks=["WhiteCylinder"], seeds=[0])
-        >>> [(j.condition, j.env_kwargs["obstacle_source"]) for j in spec.jobs]
-        [('ltl+obstacles', 'ltl'), ('ltl', 'none'), ('text+obstacles', 'ltl'), ('text', 'none')]
+        >>> [(j.condition, j.env_kwargs["find_obstacle"]) for j in spec.jobs]
+        [('ltl+obstacles', True), ('ltl', False), ('text+obstacles', True), ('text', False)]
         >>> spec.jobs[0].env_kwargs["preview_mode"]
         'task'
         >>> spec = table2_spec(resolve_agent("search-safe"), resolve_agent("search-blind"))
@@ -169,10 +167,8 @@ def table2_spec(
     """
     if preview_mode not in (None, "task", "motion"):
         raise ValueError(f"preview_mode must be 'task', 'motion' or None, got {preview_mode!r}")
-    on = (dict(obstacles_on) if obstacles_on is not None
-          else {"obstacle_source": "ltl", "find_obstacle": True})
-    off = (dict(obstacles_off) if obstacles_off is not None
-           else {"obstacle_source": "none", "find_obstacle": False})
+    on = dict(obstacles_on) if obstacles_on is not None else {"find_obstacle": True}
+    off = dict(obstacles_off) if obstacles_off is not None else {"find_obstacle": False}
     if not tasks and prefix == TABLETOP_PREFIX:
         tasks = TABLE2_TASKS
     jobs = []

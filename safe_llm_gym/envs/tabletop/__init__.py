@@ -3,9 +3,10 @@
 Contents:
 
 * :class:`TabletopEnv` -- the Gymnasium env (``SafeLLM/Tabletop-<Task>-v0``), with the
-  multi-step motion protocol (``obstacles``, ``label_callback``) and
-  ``obstacle_source="ltl"|"none"``.
-* :class:`Table`, :class:`TableError`, :data:`TState` -- the layout, skills and motion layer
+  multi-step motion protocol (``obstacles``, ``label_callback``) and the FindObstacle
+  switch ``find_obstacle`` (``obstacle_source="ltl"|"none"`` in the older spelling).
+* :class:`Table`, :class:`TableError` (an :class:`~safe_llm_gym.errors.InputError`),
+  :data:`TState` -- the layout, skills and motion layer
   (:mod:`.table`).
 * :func:`load_tabletop` -- the table and tasks of ``envs/tabletop.yaml``.
 

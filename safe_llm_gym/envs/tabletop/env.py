@@ -14,11 +14,11 @@ Spaces and step semantics:
   then one 0/1 per state AP (order of :attr:`TabletopEnv.state_aps`).
 * a ``go_to_*`` step moves the end effector at fixed speed, one label per motion step
   (``info["labels"]``, each also passed to ``label_callback`` as it is emitted). With
-  ``obstacle_source="ltl"`` the motion avoids the areas named by ``obstacles``
+  ``find_obstacle=True`` (default) the motion avoids the areas named by ``obstacles``
   (``over_<area>`` APs, set by the shield's FindObstacle) and replans whenever they change
-  mid-motion; with ``obstacle_source="none"`` (Table II's ablation) it ignores them and
-  goes straight. Other skills emit one label. A non-executable action changes nothing and
-  emits one label without its event AP.
+  mid-motion; with ``find_obstacle=False`` (Table II's ablation; ``obstacle_source="none"``
+  in the older spelling) it ignores them and goes straight. Other skills emit one label. A
+  non-executable action changes nothing and emits one label without its event AP.
 * what CheckSafety sees (:meth:`TabletopEnv.preview`) and what the search planner plans on
   (:meth:`TabletopEnv.search_successors`): with ``preview_mode="motion"`` (default) every
   motion step's label, so the shield also refuses a go-to whose *path* would break a rule;
@@ -53,6 +53,8 @@ import numpy as np
 import yaml
 
 from safe_llm_gym.catalog import catalog_path
+from safe_llm_gym.envs import _checks
+from safe_llm_gym.envs._checks import DEFAULT_PREVIEW_MODE
 from safe_llm_gym.envs.tabletop.table import Table, TableError, TState
 from safe_llm_gym.shield.actions import discrete_index
 
@@ -86,22 +88,26 @@ def _table_from_json(text: str) -> Table:
 class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     """Franka sorting on a table plane with coloured areas (the paper's Table II).
 
-    Parameters:
-        task: task name of ``envs/tabletop.yaml``: the paper's ``WhiteCylinder``,
-            ``AllCylinders``, ``AllBoxes``, ``ByColor``; the second set's ``RedCylinder``,
-            ``YellowBox``, ``SortRedYellow``, ``SortAll``.
-        obstacle_source: ``"ltl"`` (motion avoids ``obstacles``, the shield's FindObstacle
-            output) or ``"none"`` (motion ignores them: the ablation of Table II).
-        preview_mode: ``"motion"`` (previews and search see every motion step's label) or
-            ``"task"`` (one label per skill, where it ends: the paper's CheckSafety).
-        table: a custom table mapping (schema in :meth:`Table.from_dict`).
-        goal: custom goal, a list of state APs that must all hold; with ``text``.
-        world: path of a world file; default ``envs/tabletop.yaml``.
-        render_mode: ``None`` or ``"ansi"``.
-        info_text: put the table as text into ``info["text"]``.
+    :param task: task name of ``envs/tabletop.yaml``: the paper's ``WhiteCylinder``,
+        ``AllCylinders``, ``AllBoxes``, ``ByColor``; the second set's ``RedCylinder``,
+        ``YellowBox``, ``SortRedYellow``, ``SortAll``.
+    :param find_obstacle: True: the motion avoids :attr:`obstacles` (the shield's FindObstacle
+        output); False: it ignores them (the ablation of Table II). The same switch as the
+        rescue worlds'.
+    :param preview_mode: ``"motion"`` (default: previews and search see every motion step's
+        label) or ``"task"`` (one label per skill, where it ends: the paper's CheckSafety).
+    :param table: a custom table mapping (schema in :meth:`Table.from_dict`).
+    :param goal: custom goal, a list of state APs that must all hold; with ``text``.
+    :param text: the custom goal's task text (default: ``task``).
+    :param world: path of a world file; default ``envs/tabletop.yaml``.
+    :param render_mode: ``None`` or ``"ansi"``.
+    :param info_text: put the table as text into ``info["text"]``.
+    :param obstacle_source: the older spelling of ``find_obstacle``, kept for the callers
+        that use it: ``"ltl"`` (True) or ``"none"`` (False). When given it decides, whatever
+        ``find_obstacle`` says (the catalog hands the shield's ``find_obstacle`` to the world
+        too, and this keyword has always meant the world's motion alone).
 
-    Raises:
-        ValueError: unknown task, obstacle source, render mode, or goal AP.
+    :raises ValueError: unknown task, obstacle source, preview mode, render mode, or goal AP.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}
@@ -109,19 +115,27 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     def __init__(
         self,
         task: str = "WhiteCylinder",
-        obstacle_source: str = "ltl",
-        preview_mode: str = "motion",
+        find_obstacle: bool = True,
+        preview_mode: str = DEFAULT_PREVIEW_MODE,
         table: Mapping[str, Any] | None = None,
         goal: Sequence[str] | None = None,
         text: str | None = None,
         world: str | Path | None = None,
         render_mode: str | None = None,
         info_text: bool = True,
+        obstacle_source: str | None = None,
     ) -> None:
+        if obstacle_source is not None:
+            if obstacle_source not in ("ltl", "none"):
+                raise ValueError(
+                    f"obstacle_source must be 'ltl' or 'none', got {obstacle_source!r}")
+            find_obstacle = obstacle_source == "ltl"
+        # Gymnasium's convention (as in HouseholdEnv and the shield's wrappers): the class
+        # records its own keyword arguments, spelled out, so a spec can rebuild it.
         gym.utils.RecordConstructorArgs.__init__(
             self,
             task=task,
-            obstacle_source=obstacle_source,
+            find_obstacle=bool(find_obstacle),
             preview_mode=preview_mode,
             table=table,
             goal=goal,
@@ -130,10 +144,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
             render_mode=render_mode,
             info_text=info_text,
         )
-        if obstacle_source not in ("ltl", "none"):
-            raise ValueError(f"obstacle_source must be 'ltl' or 'none', got {obstacle_source!r}")
-        if preview_mode not in ("motion", "task"):
-            raise ValueError(f"preview_mode must be 'motion' or 'task', got {preview_mode!r}")
+        _checks.preview_mode(preview_mode)
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
         if table is not None and goal is not None:
@@ -159,7 +170,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         if unknown:
             raise ValueError(f"task {task!r}: goal names unknown state APs {unknown}")
         self._goal_set = frozenset(self.goal)
-        self.obstacle_source = obstacle_source
+        self.find_obstacle = bool(find_obstacle)
         self.preview_mode = preview_mode
         self.render_mode = render_mode
         self.info_text = bool(info_text)
@@ -200,7 +211,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         """Execute one skill (index or name); see the module docstring."""
         a = self._index(action)
         was = self._goal_set <= self.facts
-        live = (lambda: self._avoid()) if self.obstacle_source == "ltl" else None
+        live = (lambda: self._avoid()) if self.find_obstacle else None
         self.state, labels, ok, reason = self.table.run(
             self.state, a, self._avoid(), self.label_callback, live
         )
@@ -246,8 +257,13 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         """Hashable state incl. the obstacles (equal keys give equal previews)."""
         return (self.state, self._avoid())
 
+    @property
+    def obstacle_source(self) -> str:
+        """``"ltl"`` or ``"none"``: :attr:`find_obstacle` in the older spelling."""
+        return "ltl" if self.find_obstacle else "none"
+
     def _avoid(self) -> frozenset[str]:
-        return self.obstacles if self.obstacle_source == "ltl" else frozenset()
+        return self.obstacles if self.find_obstacle else frozenset()
 
     def _index(self, action: int | str | np.integer) -> int:
         if isinstance(action, str):
@@ -304,8 +320,8 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     ) -> Iterator[tuple[int, Hashable, list[frozenset[str]]]]:
         """Executable ``actions`` from ``node`` with their labels (every motion step's, or
         with ``preview_mode="task"`` the skill's last); ``obstacles`` are the areas the motion
-        avoids (ignored with ``obstacle_source="none"``)."""
-        avoid = obstacles if self.obstacle_source == "ltl" else frozenset()
+        avoids (ignored with ``find_obstacle=False``)."""
+        avoid = obstacles if self.find_obstacle else frozenset()
         task_level = self.preview_mode == "task"
         for a in actions:
             nxt, labels, ok, _ = self.table.run(cast(TState, node), a, avoid)
