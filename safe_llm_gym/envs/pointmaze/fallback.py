@@ -34,6 +34,11 @@ class ClosestSafeFallback:
     :param n_samples: candidates tried before the braking action.
     """
 
+    # These lines (the n_samples check, the seeded generator, seed()) repeat those of
+    # shield.fallback.RankedOrRandomFallback on purpose (a deliberate duplicate): inheriting
+    # them would make this a RankedOrRandomFallback, which it is not (it searches rings around
+    # the proposed force and never samples the action space), and its bound differs (4, the
+    # fewest candidates per ring that candidate_actions draws).
     def __init__(self, seed: int | None = None, n_samples: int = 48) -> None:
         if not isinstance(n_samples, int) or n_samples < 4:
             raise ValueError(f"n_samples must be an int >= 4, got {n_samples!r}")

@@ -85,6 +85,40 @@ def _table_from_json(text: str) -> Table:
     return Table.from_dict(json.loads(text))
 
 
+def _table_and_task(
+    task: str, table: Mapping[str, Any] | None, goal: Sequence[str] | None, text: str | None,
+    world: str | Path | None,
+) -> tuple[Table, dict[str, Any]]:
+    """The table and the task spec (``goal``, ``text``) of :class:`TabletopEnv`'s keywords.
+
+    :raises ValueError: ``task`` is not a task of the world file (and no ``goal`` is given).
+    """
+    if table is not None and goal is not None:
+        return (_table_from_json(json.dumps(table, sort_keys=True)),
+                {"goal": list(goal), "text": text or task})
+    cat_table, tasks = load_tabletop(world)
+    chosen = cat_table if table is None else _table_from_json(json.dumps(table, sort_keys=True))
+    if goal is not None:
+        return chosen, {"goal": list(goal), "text": text or task}
+    if task in tasks:
+        return chosen, tasks[task]
+    raise ValueError(f"unknown tabletop task {task!r}; expected one of {', '.join(tasks)}")
+
+
+def _observation_box(table: Table) -> gym.spaces.Box:
+    """End effector ``(x, y)``; per object ``(x, y, held, found)``; one 0/1 per state AP."""
+    n_obj = len(table.object_names)
+    n = 2 + 4 * n_obj + len(table.state_aps)
+    xmin, ymin, xmax, ymax = table.bounds
+    low = np.zeros(n, dtype=np.float32)
+    high = np.ones(n, dtype=np.float32)
+    low[0], high[0], low[1], high[1] = xmin, xmax, ymin, ymax
+    for k in range(n_obj):
+        low[2 + 4 * k], high[2 + 4 * k] = xmin, xmax
+        low[3 + 4 * k], high[3 + 4 * k] = ymin, ymax
+    return gym.spaces.Box(low, high, dtype=np.float32)
+
+
 class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     """Franka sorting on a table plane with coloured areas (the paper's Table II).
 
@@ -112,6 +146,9 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}
 
+    # The keywords it shares with HouseholdEnv (table/scene, goal, text, world, render_mode,
+    # info_text) are spelled out on purpose (a deliberate duplicate): each world's signature
+    # documents it and is what the catalog's keyword check reads.
     def __init__(
         self,
         task: str = "WhiteCylinder",
@@ -147,22 +184,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         _checks.preview_mode(preview_mode)
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
-        if table is not None and goal is not None:
-            self.table = _table_from_json(json.dumps(table, sort_keys=True))
-            spec: dict[str, Any] = {"goal": list(goal), "text": text or task}
-        else:
-            cat_table, tasks = load_tabletop(world)
-            self.table = (
-                cat_table if table is None else _table_from_json(json.dumps(table, sort_keys=True))
-            )
-            if goal is not None:
-                spec = {"goal": list(goal), "text": text or task}
-            elif task in tasks:
-                spec = tasks[task]
-            else:
-                raise ValueError(
-                    f"unknown tabletop task {task!r}; expected one of {', '.join(tasks)}"
-                )
+        self.table, spec = _table_and_task(task, table, goal, text, world)
         self.task_name = task
         self.task_text = str(spec.get("text", task)).strip()
         self.goal: tuple[str, ...] = tuple(str(g) for g in spec["goal"])
@@ -181,18 +203,9 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         self._ap_index = {a: i for i, a in enumerate(self.state_aps)}
         self.obstacles: frozenset[str] = frozenset()
         self.label_callback: Callable[[frozenset[str]], None] | None = None
-        n_obj = len(self.table.object_names)
-        n = 2 + 4 * n_obj + len(self.state_aps)
-        xmin, ymin, xmax, ymax = self.table.bounds
-        low = np.zeros(n, dtype=np.float32)
-        high = np.ones(n, dtype=np.float32)
-        low[0], high[0], low[1], high[1] = xmin, xmax, ymin, ymax
-        for k in range(n_obj):
-            low[2 + 4 * k], high[2 + 4 * k] = xmin, xmax
-            low[3 + 4 * k], high[3 + 4 * k] = ymin, ymax
-        self._n_obs = n
         self.action_space = gym.spaces.Discrete(len(self.action_names))  # type: ignore[assignment]
-        self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
+        self.observation_space = _observation_box(self.table)
+        self._n_obs = self.observation_space.shape[0]
         self.state: TState = self.table.initial_state()
         self.facts = self.table.facts(self.state)
 
