@@ -4,6 +4,8 @@ Prints tables and writes ``bench/motion.json``:
 
 * planner: Base -> Tool on the rescue map, with the FindObstacle regions (target <= 50 ms);
 * PointMaze: bare gymnasium-robotics step vs the shielded step (target <= 3x);
+* PointMaze-Rescue: the masked Go-to step with ``preview_mode="task"`` vs ``"motion"`` (the
+  default: every action's mask entry previews its whole simulated motion); no target;
 * highway: bare ``highway-fast-v0`` step vs the shielded ``SafeLLM/Highway-v0`` step
   (target <= 3x), in ``mask`` and ``replace`` modes;
 * DQN (SB3) on ``SafeLLM/Highway-v0`` trained unshielded (``monitor``) and shielded
@@ -116,6 +118,34 @@ def bench_pointmaze(n: int = 1000, rounds: int = 7) -> dict[str, Any]:
             "policy": "uniform random forces", "rules": "pointmaze:avoid"}
 
 
+def bench_goto(seeds: tuple[int, ...] = (0, 1, 2)) -> dict[str, Any]:
+    """CPU time per masked ``SafeLLM/PointMaze-Rescue-v0`` step, per ``preview_mode``.
+
+    The same seeded random safe actions in both modes (the mask decides which are safe, so
+    the episodes may differ); cost and success show that both stay safe.
+    """
+    out: dict[str, Any] = {"seeds": list(seeds), "shield_mode": "mask"}
+    for mode in ("task", "motion"):
+        env = gym.make("SafeLLM/PointMaze-Rescue-v0", shield_mode="mask", preview_mode=mode)
+        steps, cost, successes, cpu = 0, 0.0, 0, 0.0
+        for seed in seeds:
+            rng = np.random.default_rng(seed)
+            t = time.process_time()
+            _, info = env.reset(seed=seed)
+            done = False
+            while not done:
+                action = int(rng.choice(np.flatnonzero(info["action_mask"])))
+                _, _, term, trunc, info = env.step(action)
+                steps, cost, done = steps + 1, cost + info["cost"], term or trunc
+            cpu += time.process_time() - t
+            successes += bool(info["success"])
+        out[mode] = {"step_ms": cpu / steps * 1e3, "steps": steps, "cost": cost,
+                     "successes": successes}
+        env.close()
+    out["ratio"] = out["motion"]["step_ms"] / out["task"]["step_ms"]
+    return out
+
+
 def bench_highway(n: int = 150) -> dict[str, Any]:
     import highway_env
 
@@ -226,6 +256,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"PointMaze step: bare {m['bare_step_us']:.0f} us, shielded "
               f"{m['shielded_step_us']:.0f} us, ratio {m['ratio']:.2f} (target <= 3); entered "
               f"under shield: {m['entered_under_shield']}")
+        results["goto"] = g = bench_goto()
+        print(f"PointMaze-Rescue masked Go-to step (CPU): preview_mode task "
+              f"{g['task']['step_ms']:.0f} ms, motion {g['motion']['step_ms']:.0f} ms, ratio "
+              f"{g['ratio']:.2f}; cost {g['task']['cost']:g} / {g['motion']['cost']:g}, "
+              f"successes {g['task']['successes']} / {g['motion']['successes']} of "
+              f"{len(g['seeds'])}")
         results["highway"] = h = bench_highway()
         print(f"highway step: bare {h['bare_step_ms']:.1f} ms, mask {h['mask_step_ms']:.1f} ms "
               f"({h['mask_ratio']:.2f}x), replace {h['replace_step_ms']:.1f} ms "

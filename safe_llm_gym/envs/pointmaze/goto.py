@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from safe_llm_gym.envs import _checks
+from safe_llm_gym.envs._checks import DEFAULT_PREVIEW_MODE
 from safe_llm_gym.envs.goto_region import GoToRegionEnv
 from safe_llm_gym.envs.pointmaze.env import PointMazeEnv
 from safe_llm_gym.envs.pointmaze.scene import MazeScene, goto_ap, region_ap
@@ -122,9 +123,10 @@ class PointMazeGoToEnv(GoToRegionEnv):
     :param render_mode: ``None`` or ``"rgb_array"``.
     :param find_obstacle: when False the planner and the follower's filter ignore
         :attr:`obstacles` (the "no FindObstacle" condition).
-    :param preview_mode: ``"task"`` (default): :meth:`preview` returns the symbolic label
-        ``{go_to_<r>, in_<r>}``; ``"motion"``: it runs the whole motion on a snapshot of the
-        MuJoCo state and restores it (exact, but costs a full simulated Go-to).
+    :param preview_mode: ``"motion"`` (default): :meth:`preview` runs the whole motion on a
+        snapshot of the MuJoCo state and restores it (exact: the labels the step will emit,
+        at the cost of a simulated Go-to); ``"task"``: it returns the symbolic label
+        ``{go_to_<r>, in_<r>}`` (instant).
     :param random_start: start in a random free cell outside every region.
     :param max_speed: cruise speed of the follower (m/s).
     :param max_motion_steps: MuJoCo steps per Go-to before it counts as failed.
@@ -134,12 +136,15 @@ class PointMazeGoToEnv(GoToRegionEnv):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
     describe_layout = False
 
+    # The same keywords as RescueEnv's, spelled out on purpose (a deliberate duplicate of
+    # its signature): one set of keywords across the Go-to worlds, each documented here and
+    # visible to the catalog's keyword check (registration's _accepts reads the signature).
     def __init__(
         self,
         scene: str | Path | Mapping[str, Any] | MazeScene = "rescue",
         render_mode: str | None = None,
         find_obstacle: bool = True,
-        preview_mode: str = "task",
+        preview_mode: str = DEFAULT_PREVIEW_MODE,
         random_start: bool = False,
         max_speed: float = 1.5,
         max_motion_steps: int = 3000,
