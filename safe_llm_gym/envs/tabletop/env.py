@@ -14,11 +14,11 @@ Spaces and step semantics:
   then one 0/1 per state AP (order of :attr:`TabletopEnv.state_aps`).
 * a ``go_to_*`` step moves the end effector at fixed speed, one label per motion step
   (``info["labels"]``, each also passed to ``label_callback`` as it is emitted). With
-  ``obstacle_source="ltl"`` the motion avoids the areas named by ``obstacles``
+  ``find_obstacle=True`` (default) the motion avoids the areas named by ``obstacles``
   (``over_<area>`` APs, set by the shield's FindObstacle) and replans whenever they change
-  mid-motion; with ``obstacle_source="none"`` (Table II's ablation) it ignores them and
-  goes straight. Other skills emit one label. A non-executable action changes nothing and
-  emits one label without its event AP.
+  mid-motion; with ``find_obstacle=False`` (Table II's ablation; ``obstacle_source="none"``
+  in the older spelling) it ignores them and goes straight. Other skills emit one label. A
+  non-executable action changes nothing and emits one label without its event AP.
 * what CheckSafety sees (:meth:`TabletopEnv.preview`) and what the search planner plans on
   (:meth:`TabletopEnv.search_successors`): with ``preview_mode="motion"`` (default) every
   motion step's label, so the shield also refuses a go-to whose *path* would break a rule;
@@ -53,6 +53,8 @@ import numpy as np
 import yaml
 
 from safe_llm_gym.catalog import catalog_path
+from safe_llm_gym.envs import _checks
+from safe_llm_gym.envs._checks import DEFAULT_PREVIEW_MODE
 from safe_llm_gym.envs.tabletop.table import Table, TableError, TState
 from safe_llm_gym.shield.actions import discrete_index
 
@@ -83,45 +85,94 @@ def _table_from_json(text: str) -> Table:
     return Table.from_dict(json.loads(text))
 
 
+def _table_and_task(
+    task: str, table: Mapping[str, Any] | None, goal: Sequence[str] | None, text: str | None,
+    world: str | Path | None,
+) -> tuple[Table, dict[str, Any]]:
+    """The table and the task spec (``goal``, ``text``) of :class:`TabletopEnv`'s keywords.
+
+    :raises ValueError: ``task`` is not a task of the world file (and no ``goal`` is given).
+    """
+    if table is not None and goal is not None:
+        return (_table_from_json(json.dumps(table, sort_keys=True)),
+                {"goal": list(goal), "text": text or task})
+    cat_table, tasks = load_tabletop(world)
+    chosen = cat_table if table is None else _table_from_json(json.dumps(table, sort_keys=True))
+    if goal is not None:
+        return chosen, {"goal": list(goal), "text": text or task}
+    if task in tasks:
+        return chosen, tasks[task]
+    raise ValueError(f"unknown tabletop task {task!r}; expected one of {', '.join(tasks)}")
+
+
+def _observation_box(table: Table) -> gym.spaces.Box:
+    """End effector ``(x, y)``; per object ``(x, y, held, found)``; one 0/1 per state AP."""
+    n_obj = len(table.object_names)
+    n = 2 + 4 * n_obj + len(table.state_aps)
+    xmin, ymin, xmax, ymax = table.bounds
+    low = np.zeros(n, dtype=np.float32)
+    high = np.ones(n, dtype=np.float32)
+    low[0], high[0], low[1], high[1] = xmin, xmax, ymin, ymax
+    for k in range(n_obj):
+        low[2 + 4 * k], high[2 + 4 * k] = xmin, xmax
+        low[3 + 4 * k], high[3 + 4 * k] = ymin, ymax
+    return gym.spaces.Box(low, high, dtype=np.float32)
+
+
 class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     """Franka sorting on a table plane with coloured areas (the paper's Table II).
 
-    Parameters:
-        task: task name of ``envs/tabletop.yaml``: the paper's ``WhiteCylinder``,
-            ``AllCylinders``, ``AllBoxes``, ``ByColor``; the second set's ``RedCylinder``,
-            ``YellowBox``, ``SortRedYellow``, ``SortAll``.
-        obstacle_source: ``"ltl"`` (motion avoids ``obstacles``, the shield's FindObstacle
-            output) or ``"none"`` (motion ignores them: the ablation of Table II).
-        preview_mode: ``"motion"`` (previews and search see every motion step's label) or
-            ``"task"`` (one label per skill, where it ends: the paper's CheckSafety).
-        table: a custom table mapping (schema in :meth:`Table.from_dict`).
-        goal: custom goal, a list of state APs that must all hold; with ``text``.
-        world: path of a world file; default ``envs/tabletop.yaml``.
-        render_mode: ``None`` or ``"ansi"``.
-        info_text: put the table as text into ``info["text"]``.
+    :param task: task name of ``envs/tabletop.yaml``: the paper's ``WhiteCylinder``,
+        ``AllCylinders``, ``AllBoxes``, ``ByColor``; the second set's ``RedCylinder``,
+        ``YellowBox``, ``SortRedYellow``, ``SortAll``.
+    :param find_obstacle: True: the motion avoids :attr:`obstacles` (the shield's FindObstacle
+        output); False: it ignores them (the ablation of Table II). The same switch as the
+        rescue worlds'.
+    :param preview_mode: ``"motion"`` (default: previews and search see every motion step's
+        label) or ``"task"`` (one label per skill, where it ends: the paper's CheckSafety).
+    :param table: a custom table mapping (schema in :meth:`Table.from_dict`).
+    :param goal: custom goal, a list of state APs that must all hold; with ``text``.
+    :param text: the custom goal's task text (default: ``task``).
+    :param world: path of a world file; default ``envs/tabletop.yaml``.
+    :param render_mode: ``None`` or ``"ansi"``.
+    :param info_text: put the table as text into ``info["text"]``.
+    :param obstacle_source: the older spelling of ``find_obstacle``, kept for the callers
+        that use it: ``"ltl"`` (True) or ``"none"`` (False). When given it decides, whatever
+        ``find_obstacle`` says (the catalog hands the shield's ``find_obstacle`` to the world
+        too, and this keyword has always meant the world's motion alone).
 
-    Raises:
-        ValueError: unknown task, obstacle source, render mode, or goal AP.
+    :raises ValueError: unknown task, obstacle source, preview mode, render mode, or goal AP.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}
 
+    # The keywords it shares with HouseholdEnv (table/scene, goal, text, world, render_mode,
+    # info_text) are spelled out on purpose (a deliberate duplicate): each world's signature
+    # documents it and is what the catalog's keyword check reads.
     def __init__(
         self,
         task: str = "WhiteCylinder",
-        obstacle_source: str = "ltl",
-        preview_mode: str = "motion",
+        find_obstacle: bool = True,
+        preview_mode: str = DEFAULT_PREVIEW_MODE,
         table: Mapping[str, Any] | None = None,
         goal: Sequence[str] | None = None,
         text: str | None = None,
         world: str | Path | None = None,
         render_mode: str | None = None,
         info_text: bool = True,
+        obstacle_source: str | None = None,
     ) -> None:
+        if obstacle_source is not None:
+            if obstacle_source not in ("ltl", "none"):
+                raise ValueError(
+                    f"obstacle_source must be 'ltl' or 'none', got {obstacle_source!r}")
+            find_obstacle = obstacle_source == "ltl"
+        # Gymnasium's convention (as in HouseholdEnv and the shield's wrappers): the class
+        # records its own keyword arguments, spelled out, so a spec can rebuild it.
         gym.utils.RecordConstructorArgs.__init__(
             self,
             task=task,
-            obstacle_source=obstacle_source,
+            find_obstacle=bool(find_obstacle),
             preview_mode=preview_mode,
             table=table,
             goal=goal,
@@ -130,28 +181,10 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
             render_mode=render_mode,
             info_text=info_text,
         )
-        if obstacle_source not in ("ltl", "none"):
-            raise ValueError(f"obstacle_source must be 'ltl' or 'none', got {obstacle_source!r}")
-        if preview_mode not in ("motion", "task"):
-            raise ValueError(f"preview_mode must be 'motion' or 'task', got {preview_mode!r}")
+        _checks.preview_mode(preview_mode)
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
-        if table is not None and goal is not None:
-            self.table = _table_from_json(json.dumps(table, sort_keys=True))
-            spec: dict[str, Any] = {"goal": list(goal), "text": text or task}
-        else:
-            cat_table, tasks = load_tabletop(world)
-            self.table = (
-                cat_table if table is None else _table_from_json(json.dumps(table, sort_keys=True))
-            )
-            if goal is not None:
-                spec = {"goal": list(goal), "text": text or task}
-            elif task in tasks:
-                spec = tasks[task]
-            else:
-                raise ValueError(
-                    f"unknown tabletop task {task!r}; expected one of {', '.join(tasks)}"
-                )
+        self.table, spec = _table_and_task(task, table, goal, text, world)
         self.task_name = task
         self.task_text = str(spec.get("text", task)).strip()
         self.goal: tuple[str, ...] = tuple(str(g) for g in spec["goal"])
@@ -159,7 +192,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         if unknown:
             raise ValueError(f"task {task!r}: goal names unknown state APs {unknown}")
         self._goal_set = frozenset(self.goal)
-        self.obstacle_source = obstacle_source
+        self.find_obstacle = bool(find_obstacle)
         self.preview_mode = preview_mode
         self.render_mode = render_mode
         self.info_text = bool(info_text)
@@ -170,18 +203,9 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         self._ap_index = {a: i for i, a in enumerate(self.state_aps)}
         self.obstacles: frozenset[str] = frozenset()
         self.label_callback: Callable[[frozenset[str]], None] | None = None
-        n_obj = len(self.table.object_names)
-        n = 2 + 4 * n_obj + len(self.state_aps)
-        xmin, ymin, xmax, ymax = self.table.bounds
-        low = np.zeros(n, dtype=np.float32)
-        high = np.ones(n, dtype=np.float32)
-        low[0], high[0], low[1], high[1] = xmin, xmax, ymin, ymax
-        for k in range(n_obj):
-            low[2 + 4 * k], high[2 + 4 * k] = xmin, xmax
-            low[3 + 4 * k], high[3 + 4 * k] = ymin, ymax
-        self._n_obs = n
         self.action_space = gym.spaces.Discrete(len(self.action_names))  # type: ignore[assignment]
-        self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
+        self.observation_space = _observation_box(self.table)
+        self._n_obs = self.observation_space.shape[0]
         self.state: TState = self.table.initial_state()
         self.facts = self.table.facts(self.state)
 
@@ -200,7 +224,7 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         """Execute one skill (index or name); see the module docstring."""
         a = self._index(action)
         was = self._goal_set <= self.facts
-        live = (lambda: self._avoid()) if self.obstacle_source == "ltl" else None
+        live = (lambda: self._avoid()) if self.find_obstacle else None
         self.state, labels, ok, reason = self.table.run(
             self.state, a, self._avoid(), self.label_callback, live
         )
@@ -246,8 +270,13 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         """Hashable state incl. the obstacles (equal keys give equal previews)."""
         return (self.state, self._avoid())
 
+    @property
+    def obstacle_source(self) -> str:
+        """``"ltl"`` or ``"none"``: :attr:`find_obstacle` in the older spelling."""
+        return "ltl" if self.find_obstacle else "none"
+
     def _avoid(self) -> frozenset[str]:
-        return self.obstacles if self.obstacle_source == "ltl" else frozenset()
+        return self.obstacles if self.find_obstacle else frozenset()
 
     def _index(self, action: int | str | np.integer) -> int:
         if isinstance(action, str):
@@ -304,8 +333,8 @@ class TabletopEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     ) -> Iterator[tuple[int, Hashable, list[frozenset[str]]]]:
         """Executable ``actions`` from ``node`` with their labels (every motion step's, or
         with ``preview_mode="task"`` the skill's last); ``obstacles`` are the areas the motion
-        avoids (ignored with ``obstacle_source="none"``)."""
-        avoid = obstacles if self.obstacle_source == "ltl" else frozenset()
+        avoids (ignored with ``find_obstacle=False``)."""
+        avoid = obstacles if self.find_obstacle else frozenset()
         task_level = self.preview_mode == "task"
         for a in actions:
             nxt, labels, ok, _ = self.table.run(cast(TState, node), a, avoid)
