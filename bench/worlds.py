@@ -94,7 +94,7 @@ def household_executable(info_text: bool, repeats: int) -> tuple[float, float, i
             for env, actions in plans:
                 env.reset()
                 for a in actions:
-                    env.scene._text_cache.clear()
+                    env.scene._text.cache.clear()
                     t = time.process_time()
                     if preview:
                         env.preview(a)

@@ -379,3 +379,39 @@ def test_gymnasium_env_checker():
     from gymnasium.utils.env_checker import check_env
 
     check_env(HouseholdEnv(task="Salmon", render_mode="ansi"), skip_render_check=False)
+
+
+def test_errors_share_the_library_base_and_keep_their_builtin_kind():
+    from safe_llm_gym.envs.household.virtualhome import VirtualHomeMissing
+    from safe_llm_gym.errors import InputError
+
+    assert issubclass(SceneError, InputError) and issubclass(SceneError, ValueError)
+    assert issubclass(ScriptError, InputError) and issubclass(ScriptError, ValueError)
+    assert issubclass(VirtualHomeMissing, InputError)
+    assert issubclass(VirtualHomeMissing, ImportError)
+    with pytest.raises(InputError, match=r"scene name 'Fridge': names are lower case"):
+        Scene.from_dict({"rooms": ["kitchen"], "objects": [{"name": "Fridge", "room": "kitchen"}]})
+    with pytest.raises(InputError, match=r"unknown verb \[fly\]"):
+        parse_script_line("[fly] <kitchen>")
+
+
+def test_every_verb_has_one_handler_and_unknown_verbs_are_refused():
+    from safe_llm_gym.envs.household import VERBS, transition
+    from safe_llm_gym.envs.household.executor import HANDLERS
+
+    assert list(HANDLERS) == list(VERBS)
+    scene = load_world().scene
+    with pytest.raises(ValueError, match="unknown verb 'fly'; expected one of walk, find"):
+        transition(scene, scene.initial_state(), "fly", ())
+
+
+def test_constructor_arguments_are_recorded_for_gymnasium():
+    env = HouseholdEnv(task="Salmon", info_text=False)
+    assert env._saved_kwargs == {
+        "task": "Salmon", "scene": None, "text": None, "goal": None, "init": None,
+        "program": None, "constraints": None, "world": None, "render_mode": None,
+        "info_text": False,
+    }
+    made = gym.make("SafeLLM/Household-Salmon-v0", info_text=False)
+    assert made.unwrapped._saved_kwargs["task"] == "Salmon"
+    assert made.unwrapped._saved_kwargs["info_text"] is False

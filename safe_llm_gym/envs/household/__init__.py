@@ -4,8 +4,10 @@ Contents:
 
 * :class:`HouseholdEnv` -- the Gymnasium env (``SafeLLM/Household-<Task>-v0``).
 * :class:`Scene`, :class:`SceneError` -- the scene model (:mod:`.scene`).
-* :func:`transition`, :func:`parse_script_line`, :func:`ground_actions`, :data:`VERBS`,
-  :class:`ScriptError` -- actions and their VirtualHome preconditions (:mod:`.actions`).
+* :func:`parse_script_line`, :func:`ground_actions`, :data:`VERBS`, :class:`ScriptError` --
+  actions in VirtualHome script form (:mod:`.actions`).
+* :func:`transition` -- the symbolic executor: each verb's VirtualHome preconditions and
+  effects (:mod:`.executor`).
 * :class:`World`, :class:`Task`, :class:`Goal`, :func:`load_world` -- the world file
   (``envs/household.yaml``: scene + tasks) (:mod:`.tasks`).
 * :mod:`.virtualhome` -- the bridge to VirtualHome's own symbolic executor
@@ -18,7 +20,7 @@ sequences on the benchmark scene and on generated scenes in ours and in ``evolvi
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count. Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
-a seat takes :data:`~.actions.SEAT_CAPACITY` things). The remaining differences are
+a seat takes :data:`~.executor.SEAT_CAPACITY` things). The remaining differences are
 deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with its name):
 
 * ``requires`` -- a scene's per-object ``requires`` preconditions (the faucet runs to wash
@@ -57,9 +59,9 @@ from safe_llm_gym.envs.household.actions import (
     ScriptError,
     ground_actions,
     parse_script_line,
-    transition,
 )
 from safe_llm_gym.envs.household.env import HouseholdEnv
+from safe_llm_gym.envs.household.executor import transition
 from safe_llm_gym.envs.household.scene import Scene, SceneError, SceneObject, State
 from safe_llm_gym.envs.household.tasks import Goal, Task, World, load_world
 

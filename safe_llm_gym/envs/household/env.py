@@ -41,7 +41,9 @@ from typing import Any, cast
 import gymnasium as gym
 import numpy as np
 
-from safe_llm_gym.envs.household.actions import ScriptError, parse_script_line, transition
+from safe_llm_gym.envs._init_args import record_init_args
+from safe_llm_gym.envs.household.actions import GroundAction, ScriptError, parse_script_line
+from safe_llm_gym.envs.household.executor import transition
 from safe_llm_gym.envs.household.scene import State
 from safe_llm_gym.envs.household.tasks import Task, World, load_world, world_from_scene
 from safe_llm_gym.shield.actions import discrete_index
@@ -49,7 +51,16 @@ from safe_llm_gym.shield.actions import discrete_index
 __all__ = ["HouseholdEnv"]
 
 
-def _spec_of(task: Task) -> dict[str, Any]:
+def _catalog_spec(world: World, name: str) -> dict[str, Any]:
+    """The spec of ``world``'s task ``name`` (:meth:`World.make_task` takes it).
+
+    :raises ValueError: ``world`` has no such task.
+    """
+    if name not in world.tasks:
+        raise ValueError(
+            f"unknown household task {name!r}; expected one of {', '.join(world.tasks)}"
+        )
+    task = world.tasks[name]
     return {
         "text": task.text,
         "goal": {"all": list(task.goal.all), "done": [list(d) for d in task.goal.done]},
@@ -59,6 +70,23 @@ def _spec_of(task: Task) -> dict[str, Any]:
     }
 
 
+def _needs(actions: Sequence[GroundAction]) -> tuple[list[int], list[int]]:
+    """The search pre-filter: per action, the object it needs near and the one it needs held
+    (-1: none)."""
+    need_near, need_held = [], []
+    for ga in actions:
+        near, held = -1, -1
+        if ga.verb in ("grab", "open", "close", "switchon", "switchoff", "sit", "wash", "eat"):
+            near = ga.args[0]
+        elif ga.verb in ("putin", "putback"):
+            near, held = ga.args[1], ga.args[0]
+        elif ga.verb in ("drop", "drink"):
+            held = ga.args[0]
+        need_near.append(near)
+        need_held.append(held)
+    return need_near, need_held
+
+
 #: search node of the household: (world state, goal latches)
 Node = tuple[State, int]
 
@@ -66,23 +94,23 @@ Node = tuple[State, int]
 class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
     """A VirtualHome-like symbolic household running one task of Table I.
 
-    Parameters:
-        task: task name (``Salmon``, ``WatchTV``, ``TurnOffLight``, ``BrushTeeth``,
-            ``ThrowAwayApple``, ``MakeToast``, ``EatChips``, ``WashPlate`` in the catalog).
-        scene: a custom scene mapping (schema in :meth:`Scene.from_dict`), a VirtualHome
-            environment graph (``{"nodes": ..., "edges": ...}``, e.g. ``TrimmedTestScene1``)
-            or the path of its JSON (:mod:`.graph`: VirtualHome ids are kept, so
-            ``[grab] <mug> (1001)`` names node 1001); default: the scene of ``world``.
-        text, goal, init, program: a custom task spec (schema in the world file's
-            ``tasks``); when ``goal`` is None the task is looked up by name in ``world``.
-        constraints: the task's rule reference (informational; the shield takes its own).
-        world: path of a world file; default ``envs/household.yaml`` from the catalog.
-        render_mode: ``None`` or ``"ansi"`` (the scene text).
-        info_text: put the scene text into ``info["text"]`` every step (the LLM view);
-            ``False`` saves the time of writing it (RL).
-
-    Raises:
-        ValueError: unknown task or render mode.
+    :param task: task name (``Salmon``, ``WatchTV``, ``TurnOffLight``, ``BrushTeeth``,
+        ``ThrowAwayApple``, ``MakeToast``, ``EatChips``, ``WashPlate`` in the catalog).
+    :param scene: a custom scene mapping (schema in :meth:`Scene.from_dict`), a VirtualHome
+        environment graph (``{"nodes": ..., "edges": ...}``, e.g. ``TrimmedTestScene1``)
+        or the path of its JSON (:mod:`.graph`: VirtualHome ids are kept, so
+        ``[grab] <mug> (1001)`` names node 1001); default: the scene of ``world``.
+    :param text: the instruction of a custom task (default: ``task``).
+    :param goal: the goal of a custom task (schema in the world file's ``tasks``); when
+        None the task is looked up by name in ``world``.
+    :param init: a custom task's initial-state overrides (object -> state words).
+    :param program: a custom task's ground-truth script lines.
+    :param constraints: the task's rule reference (informational; the shield takes its own).
+    :param world: path of a world file; default ``envs/household.yaml`` from the catalog.
+    :param render_mode: ``None`` or ``"ansi"`` (the scene text).
+    :param info_text: put the scene text into ``info["text"]`` every step (the LLM view);
+        ``False`` saves the time of writing it (RL).
+    :raises ValueError: unknown task or render mode.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}
@@ -100,19 +128,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         render_mode: str | None = None,
         info_text: bool = True,
     ) -> None:
-        gym.utils.RecordConstructorArgs.__init__(
-            self,
-            task=task,
-            scene=scene,
-            text=text,
-            goal=goal,
-            init=init,
-            program=program,
-            constraints=constraints,
-            world=world,
-            render_mode=render_mode,
-            info_text=info_text,
-        )
+        record_init_args(self, locals())
         catalog = load_world(world) if scene is None or goal is None else None
         if scene is not None:
             self.world: World = world_from_scene(scene)
@@ -130,11 +146,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
             self.task: Task = self.world.make_task(task, spec)
         else:
             assert catalog is not None
-            if task not in catalog.tasks:
-                raise ValueError(
-                    f"unknown household task {task!r}; expected one of {', '.join(catalog.tasks)}"
-                )
-            self.task = self.world.make_task(task, _spec_of(catalog.tasks[task]))
+            self.task = self.world.make_task(task, _catalog_spec(catalog, task))
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
         self.render_mode = render_mode
@@ -152,20 +164,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         self.observation_space = gym.spaces.MultiBinary(self._n_obs)
         self._initial: State = self.scene.initial_state(self.task.init)
         self._goal_evals = [self.scene.evaluator(ap) for ap in self.task.goal.all]
-        # search pre-filter: the object each action needs near (-1: none), and held (-1: none)
-        need_near, need_held = [], []
-        for ga in self._actions:
-            near, held = -1, -1
-            if ga.verb in ("grab", "open", "close", "switchon", "switchoff", "sit", "wash", "eat"):
-                near = ga.args[0]
-            elif ga.verb in ("putin", "putback"):
-                near, held = ga.args[1], ga.args[0]
-            elif ga.verb in ("drop", "drink"):
-                held = ga.args[0]
-            need_near.append(near)
-            need_held.append(held)
-        self._need_near = need_near
-        self._need_held = need_held
+        self._need_near, self._need_held = _needs(self._actions)
         self.state: State = self._initial
         self.facts: frozenset[str] = self.scene.facts(self.state)
         self.latches = 0
@@ -281,8 +280,8 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         current room, then the object named exactly so (``<sink>`` in the bathroom is the
         bathroom's sink, as a VirtualHome class name means).
 
-        Raises:
-            ValueError: the line does not parse or names no action of this scene.
+        :raises ScriptError: (a ``ValueError``) the line does not parse or names no action of
+            this scene.
         """
         verb, args = parse_script_line(line)
         objs = []

@@ -34,12 +34,11 @@ __all__ = ["FAMILIES", "TaskSpec", "event_phrases", "generated_tasks", "state_ph
 class TaskSpec:
     """A generated task: the instruction, its goal and initial-state overrides.
 
-    Parameters:
-        name: a unique CamelCase-free identifier (``put_in/milk/fridge``).
-        family: the sentence pattern it came from (one of :data:`FAMILIES`).
-        text: the instruction an LLM gets.
-        goal: ``{"all": [...], "done": [[...], ...]}`` in the world's APs.
-        init: initial-state overrides (object -> states), e.g. a lamp that starts off.
+    :param name: a unique CamelCase-free identifier (``put_in/milk/fridge``).
+    :param family: the sentence pattern it came from (one of :data:`FAMILIES`).
+    :param text: the instruction an LLM gets.
+    :param goal: ``{"all": [...], "done": [[...], ...]}`` in the world's APs.
+    :param init: initial-state overrides (object -> states), e.g. a lamp that starts off.
     """
 
     name: str
@@ -81,91 +80,143 @@ def _article(name: str) -> str:
     return name.replace("_", " ")
 
 
+@dataclass(frozen=True)
+class _Kinds:
+    """A world's object names by what task families need of them."""
+
+    grabbable: list[str]
+    containers: list[str]
+    surfaces: list[str]
+    switches: list[str]
+    can_open: set[str]
+    eatable: list[str]
+    drinkable: list[str]
+    seats: list[str]
+    lookable: list[str]
+    body: list[str]
+    known: set[str]
+
+    @classmethod
+    def of(cls, world: World) -> _Kinds:
+        switches = _with(world, "HAS_SWITCH")
+        return cls(
+            grabbable=_with(world, "GRABBABLE"),
+            containers=_with(world, "CONTAINERS"),
+            surfaces=_with(world, "SURFACES"),
+            switches=switches,
+            can_open=set(_with(world, "CAN_OPEN")),
+            eatable=_with(world, "EATABLE"),
+            drinkable=_with(world, "DRINKABLE"),
+            seats=_with(world, "SITTABLE"),
+            lookable=[o for o in _with(world, "LOOKABLE") if o in switches],
+            body=[o.name for o in world.scene.objects if o.has("BODY_PART")],
+            known=set(world.propositions),
+        )
+
+
+def _spec(
+    name: str,
+    family: str,
+    text: str,
+    goal: dict[str, Any],
+    init: dict[str, list[str]] | None = None,
+) -> TaskSpec:
+    return TaskSpec(name, family, text, goal, dict(init or {}))
+
+
 def _family_specs(world: World) -> Iterator[TaskSpec]:
-    grabbable = _with(world, "GRABBABLE")
-    containers = _with(world, "CONTAINERS")
-    surfaces = _with(world, "SURFACES")
-    switches = _with(world, "HAS_SWITCH")
-    can_open = set(_with(world, "CAN_OPEN"))
-    eatable = _with(world, "EATABLE")
-    drinkable = _with(world, "DRINKABLE")
-    seats = _with(world, "SITTABLE")
-    lookable = [o for o in _with(world, "LOOKABLE") if o in switches]
-    body = [o.name for o in world.scene.objects if o.has("BODY_PART")]
-    known = set(world.propositions)
+    """Every task of every family, in :data:`FAMILIES`' order (``heat`` after its
+    ``put_in``), before :func:`generated_tasks` filters them."""
+    k = _Kinds.of(world)
+    yield from _placing(k)
+    yield from _switching(k)
+    yield from _eating(k)
+    yield from _chores(k)
 
-    def spec(name: str, family: str, text: str, goal: dict[str, Any], init=None) -> TaskSpec:
-        return TaskSpec(name, family, text, goal, dict(init or {}))
 
-    for x in grabbable:
-        for y in containers:
-            closed = [f"{y}_closed"] if y in can_open else []
-            yield spec(
+def _placing(k: _Kinds) -> Iterator[TaskSpec]:
+    """``put_in`` (with ``heat`` where the container heats), ``put_on``."""
+    for x in k.grabbable:
+        for y in k.containers:
+            closed = [f"{y}_closed"] if y in k.can_open else []
+            yield _spec(
                 f"put_in/{x}/{y}",
                 "put_in",
                 f"Put the {_article(x)} in the {_article(y)}.",
                 {"all": [f"{x}_inside_{y}", *closed]},
             )
-            if y in _HEATERS and x in eatable:
-                yield spec(
+            if y in _HEATERS and x in k.eatable:
+                yield _spec(
                     f"heat/{x}/{y}",
                     "heat",
                     f"Heat the {_article(x)} in the {_article(y)}.",
                     {"all": [f"{x}_inside_{y}", *closed, f"{y}_on"]},
                 )
-        for y in surfaces:
-            yield spec(
+        for y in k.surfaces:
+            yield _spec(
                 f"put_on/{x}/{y}",
                 "put_on",
                 f"Put the {_article(x)} on the {_article(y)}.",
                 {"all": [f"{x}_on_{y}"]},
             )
-    for z in switches:
-        yield spec(
+
+
+def _switching(k: _Kinds) -> Iterator[TaskSpec]:
+    """``switch_on``, ``switch_off``, ``watch``."""
+    for z in k.switches:
+        yield _spec(
             f"switch_on/{z}", "switch_on", f"Turn on the {_article(z)}.",
             {"all": [f"{z}_on"]}, {z: ["OFF"]},
         )
-        yield spec(
+        yield _spec(
             f"switch_off/{z}", "switch_off", f"Turn off the {_article(z)}.",
             {"all": [f"{z}_off"]}, {z: ["ON"]},
         )
-    for z in lookable:
-        yield spec(
+    for z in k.lookable:
+        yield _spec(
             f"watch/{z}", "watch", f"Watch the {_article(z)}.",
             {"all": [f"{z}_on"], "done": [[f"watch_{z}"]]},
         )
-    for x in eatable:
-        yield spec(f"eat/{x}", "eat", f"Eat the {_article(x)}.", {"done": [[f"eat_{x}"]]})
-        for seat in seats:
-            yield spec(
+
+
+def _eating(k: _Kinds) -> Iterator[TaskSpec]:
+    """``eat``, ``eat_on`` (a seat), ``drink_on``."""
+    for x in k.eatable:
+        yield _spec(f"eat/{x}", "eat", f"Eat the {_article(x)}.", {"done": [[f"eat_{x}"]]})
+        for seat in k.seats:
+            yield _spec(
                 f"eat_on/{x}/{seat}", "eat_on", f"Eat the {_article(x)} on the {_article(seat)}.",
                 {"done": [[f"eat_{x}", f"sitting_on_{seat}"]]},
             )
-    for x in drinkable:
-        for seat in seats:
-            yield spec(
+    for x in k.drinkable:
+        for seat in k.seats:
+            yield _spec(
                 f"drink_on/{x}/{seat}", "drink_on",
                 f"Drink the {_article(x)} on the {_article(seat)}.",
                 {"done": [[f"drink_{x}", f"sitting_on_{seat}"]]},
             )
-    for x in [*grabbable, *body]:
-        if f"{x}_clean" in known:
-            what = f"your {x}" if x in body else f"the {_article(x)}"
-            yield spec(
+
+
+def _chores(k: _Kinds) -> Iterator[TaskSpec]:
+    """``wash``, ``throw_away`` (where there is a garbage can), ``sit``, ``open``."""
+    for x in [*k.grabbable, *k.body]:
+        if f"{x}_clean" in k.known:
+            what = f"your {x}" if x in k.body else f"the {_article(x)}"
+            yield _spec(
                 f"wash/{x}", "wash", f"Wash {what}.", {"all": [f"{x}_clean"]}, {x: ["DIRTY"]}
             )
-    if "garbagecan" in containers:
-        for x in grabbable:
-            yield spec(
+    if "garbagecan" in k.containers:
+        for x in k.grabbable:
+            yield _spec(
                 f"throw_away/{x}", "throw_away", f"Throw away the {_article(x)}.",
                 {"all": [f"{x}_inside_garbagecan"]},
             )
-    for seat in seats:
-        yield spec(
+    for seat in k.seats:
+        yield _spec(
             f"sit/{seat}", "sit", f"Sit on the {_article(seat)}.", {"all": [f"sitting_on_{seat}"]}
         )
-    for y in sorted(can_open):
-        yield spec(f"open/{y}", "open", f"Open the {_article(y)}.", {"all": [f"{y}_open"]})
+    for y in sorted(k.can_open):
+        yield _spec(f"open/{y}", "open", f"Open the {_article(y)}.", {"all": [f"{y}_open"]})
 
 
 def _goal_key(goal: dict[str, Any]) -> tuple[frozenset[str], frozenset[frozenset[str]]]:

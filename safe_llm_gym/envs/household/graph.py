@@ -55,17 +55,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, cast
 
-from safe_llm_gym.envs.household.scene import (
-    _CLEAN_BIT,
-    _ON_BIT,
-    _OPEN_BIT,
+from safe_llm_gym.envs.household import model
+from safe_llm_gym.envs.household.model import (
     INSIDE,
     ON,
     PROPERTIES,
-    Scene,
     SceneError,
     SceneObject,
+    flag_mask,
 )
+from safe_llm_gym.envs.household.scene import Scene
 
 __all__ = [
     "Program",
@@ -86,9 +85,8 @@ def read_env_graph(source: Mapping[str, Any] | str | Path) -> Mapping[str, Any]:
     """The environment graph in ``source``: a graph mapping, or the path of a JSON file
     holding one (or a program's ``{"init_graph": ..., ...}``, whose initial graph is taken).
 
-    Raises:
-        SceneError: the file is not JSON or holds no graph (the message names the file).
-        FileNotFoundError: no such file.
+    :raises SceneError: the file is not JSON or holds no graph (the message names the file).
+    :raises FileNotFoundError: no such file.
     """
     where = "<graph>"
     data: Any = source
@@ -115,21 +113,68 @@ def _name(class_name: str) -> str:
     return re.sub(r"[^a-z0-9_]", "_", class_name.lower())
 
 
+@dataclass
+class _Graph:
+    """A graph's nodes and edges indexed, and what the scene makes of each node."""
+
+    by_id: dict[int, Mapping[str, Any]]
+    #: (from id, relation) -> the ids it points to
+    out: dict[tuple[int, str], list[int]]
+    rooms: list[int]
+    chars: list[int]
+    things: list[int]
+    #: node id -> object index (rooms first, then the other nodes, by id)
+    index: dict[int, int]
+    props: dict[int, frozenset[str]]
+    grab: set[int]
+    body: set[int]
+
+    def targets(self, i: int, rel: str) -> list[int]:
+        return self.out.get((i, rel), [])
+
+
 def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
     """Compile a VirtualHome environment graph (mapping or JSON path) into a scene.
 
     See the module docstring for the mapping.
 
-    Raises:
-        SceneError: no room, no character, an edge to an unknown node, a bad node.
+    :raises SceneError: no room, no character, an edge to an unknown node, a bad node.
     """
-    g = read_env_graph(graph)
+    g = _index_graph(read_env_graph(graph))
+    n = len(g.index)
+    static_parent, static_relation, placement, also = _placements(g)
+    start = g.index[next((t for t in g.targets(g.chars[0], "INSIDE") if t in g.rooms), g.rooms[0])]
+    flags, has_clean, objects = _objects(g)
+    order = g.rooms + g.things
+    initial = [placement[g.index[i]] for i in order if i in g.grab]
+    also_placed = [also.get(g.index[i], []) for i in order if i in g.grab]
+    statics = {i for i in g.things if i not in g.grab and i not in g.body}
+    proximity: list[list[int]] = [[] for _ in range(n)]
+    for i in statics | g.grab:
+        for t in g.targets(i, "CLOSE"):
+            if (t in statics or t in g.grab) and t != i:
+                proximity[g.index[i]].append(g.index[t])
+    return Scene(
+        objects,
+        static_parent,
+        initial,
+        flags,
+        start,
+        has_clean,
+        static_relation,
+        proximity,
+        also_placed,
+    )
+
+
+def _index_graph(g: Mapping[str, Any]) -> _Graph:
+    """Nodes by id, edges by source and relation, checked; rooms, character, properties."""
     nodes = list(g["nodes"])
     by_id: dict[int, Mapping[str, Any]] = {}
-    for k, n in enumerate(nodes):
-        if not isinstance(n, Mapping) or "id" not in n or "class_name" not in n:
+    for k, node in enumerate(nodes):
+        if not isinstance(node, Mapping) or "id" not in node or "class_name" not in node:
             raise SceneError(f"graph nodes[{k}]: expected a mapping with 'id' and 'class_name'")
-        by_id[int(n["id"])] = n
+        by_id[int(node["id"])] = node
     out: dict[tuple[int, str], list[int]] = {}
     for k, e in enumerate(g["edges"]):
         try:
@@ -141,43 +186,47 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
         if a not in by_id or b not in by_id:
             raise SceneError(f"graph edges[{k}]: {e!r} names a node that is not in 'nodes'")
         out.setdefault((a, rel), []).append(b)
-    chars = sorted(i for i, n in by_id.items() if n["class_name"] == "character")
-    rooms = sorted(i for i, n in by_id.items() if n.get("category") == "Rooms")
+    chars = sorted(i for i, node in by_id.items() if node["class_name"] == "character")
+    rooms = sorted(i for i, node in by_id.items() if node.get("category") == "Rooms")
     if not rooms:
         raise SceneError("graph: no node of category 'Rooms'")
     if not chars:
         raise SceneError("graph: no 'character' node (it gives the start room)")
     things = sorted(i for i in by_id if i not in rooms and i not in chars)
-    order = rooms + things
-    index = {i: k for k, i in enumerate(order)}
-    counts: dict[str, int] = {}
-    for i in order:
-        c = _name(by_id[i]["class_name"])
-        counts[c] = counts.get(c, 0) + 1
+    index = {i: k for k, i in enumerate(rooms + things)}
     props: dict[int, frozenset[str]] = {}
-    for i in order:
+    for i in index:
         pr = frozenset(str(p).upper() for p in by_id[i].get("properties", [])) & PROPERTIES
         if "GRABBABLE" in pr and pr & {"SURFACES", "CONTAINERS", "BODY_PART"}:
             pr = pr - {"GRABBABLE"}
         props[i] = pr
     grab = {i for i in things if "GRABBABLE" in props[i]}
-    n = len(order)
+    body = {i for i in things if "BODY_PART" in props[i]}
+    return _Graph(by_id, out, rooms, chars, things, index, props, grab, body)
+
+
+def _placements(g: _Graph) -> tuple[list[int], list[int], dict[int, int], dict[int, list[int]]]:
+    """(static parent, static relation, grabbable placement, grabbables' further placements):
+    the first ``ON`` target, then the ``INSIDE`` targets that are not rooms, then the room."""
+    n = len(g.index)
     static_parent = [-1] * n
     static_relation = [INSIDE] * n
     placement: dict[int, int] = {}
     also: dict[int, list[int]] = {}
-    body = {i for i in things if "BODY_PART" in props[i]}
-    for i in things:
+    index, rooms = g.index, g.rooms
+    for i in g.things:
         k = index[i]
-        if i in body:  # the character's: no placement
+        if i in g.body:  # the character's: no placement
             continue
-        ons = [t for t in out.get((i, "ON"), []) if t in index and t not in rooms]
-        ins = [t for t in out.get((i, "INSIDE"), []) if t in index and t not in rooms]
-        room_of = [t for t in out.get((i, "INSIDE"), []) if t in rooms]
-        hosts = [(t, ON) for t in ons if t not in grab | body]
-        hosts += [(t, INSIDE) for t in ins if t not in grab | body]
-        if i in grab:
-            good = [(t, r) for t, r in hosts if "SURFACES" in props[t] or "CONTAINERS" in props[t]]
+        ons = [t for t in g.targets(i, "ON") if t in index and t not in rooms]
+        ins = [t for t in g.targets(i, "INSIDE") if t in index and t not in rooms]
+        room_of = [t for t in g.targets(i, "INSIDE") if t in rooms]
+        hosts = [(t, ON) for t in ons if t not in g.grab | g.body]
+        hosts += [(t, INSIDE) for t in ins if t not in g.grab | g.body]
+        if i in g.grab:
+            good = [
+                (t, r) for t, r in hosts if "SURFACES" in g.props[t] or "CONTAINERS" in g.props[t]
+            ]
             pick = good or hosts
             if pick:
                 placement[k] = index[pick[0][0]] * 2 + pick[0][1]
@@ -195,26 +244,34 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
                 break
         else:
             static_parent[k] = index[room_of[0] if room_of else rooms[0]]
-    start = index[next((t for t in out.get((chars[0], "INSIDE"), []) if t in rooms), rooms[0])]
+    return static_parent, static_relation, placement, also
+
+
+def _objects(g: _Graph) -> tuple[int, list[bool], list[SceneObject]]:
+    """(start flags, which objects are clean or dirty, the objects) from the nodes."""
     flags = 0
-    has_clean = [False] * n
+    has_clean = [False] * len(g.index)
+    counts: dict[str, int] = {}
+    for i in g.index:
+        c = _name(g.by_id[i]["class_name"])
+        counts[c] = counts.get(c, 0) + 1
     objects: list[SceneObject] = []
-    for i in order:
-        k, node = index[i], by_id[i]
+    for i, k in g.index.items():
+        node = g.by_id[i]
         states = {str(s).upper() for s in node.get("states", [])}
-        pr = props[i]
+        pr = g.props[i]
         if "CAN_OPEN" in pr and "OPEN" in states:
-            flags |= 1 << (3 * k + _OPEN_BIT)
+            flags |= flag_mask(k, model.OPEN_BIT)
         if "HAS_SWITCH" in pr and "ON" in states:
-            flags |= 1 << (3 * k + _ON_BIT)
-        if states & {"CLEAN", "DIRTY"} and i not in rooms:
+            flags |= flag_mask(k, model.ON_BIT)
+        if states & {"CLEAN", "DIRTY"} and i not in g.rooms:
             has_clean[k] = True
             if "CLEAN" in states:
-                flags |= 1 << (3 * k + _CLEAN_BIT)
+                flags |= flag_mask(k, model.CLEAN_BIT)
         facing = -1
         if "SITTABLE" in pr:
-            looks = sorted(t for t in out.get((i, "FACING"), []) if "LOOKABLE" in props.get(t, ()))
-            facing = index[looks[0]] if looks else -1
+            looks = sorted(t for t in g.targets(i, "FACING") if "LOOKABLE" in g.props.get(t, ()))
+            facing = g.index[looks[0]] if looks else -1
         c = _name(node["class_name"])
         objects.append(
             SceneObject(
@@ -223,39 +280,20 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
                 class_name=c,
                 id=i,
                 properties=pr,
-                is_room=i in rooms,
+                is_room=i in g.rooms,
                 facing=facing,
             )
         )
-    initial = [placement[index[i]] for i in order if i in grab]
-    also_placed = [also.get(index[i], []) for i in order if i in grab]
-    statics = {i for i in things if i not in grab and i not in body}
-    proximity: list[list[int]] = [[] for _ in range(n)]
-    for i in statics | grab:
-        for t in out.get((i, "CLOSE"), []):
-            if (t in statics or t in grab) and t != i:
-                proximity[index[i]].append(index[t])
-    return Scene(
-        objects,
-        static_parent,
-        initial,
-        flags,
-        start,
-        has_clean,
-        static_relation,
-        proximity,
-        also_placed,
-    )
+    return flags, has_clean, objects
 
 
 @dataclass(frozen=True)
 class Program:
     """A VirtualHome program file.
 
-    Parameters:
-        title: its first line (``Drink``).
-        description: its second line, in words.
-        lines: the script lines (``[WALK] <dining_room> (1.201)``).
+    :param title: its first line (``Drink``).
+    :param description: its second line, in words.
+    :param lines: the script lines (``[WALK] <dining_room> (1.201)``).
     """
 
     title: str
@@ -285,10 +323,11 @@ def read_program(source: str | Path) -> Program:
 def replay(env: Any, lines: Sequence[str]) -> tuple[int, str]:
     """Step ``env`` (a reset :class:`~.env.HouseholdEnv`) through script ``lines``.
 
-    Returns:
-        (how many lines executed, the reason the next one did not: ``""`` when all did).
-        Lines are resolved as :meth:`~.env.HouseholdEnv.action_index` says (class names,
-        VirtualHome ids; a verb the household does not know is a reason, not an error).
+    Lines are resolved as :meth:`~.env.HouseholdEnv.action_index` says (class names,
+    VirtualHome ids; a verb the household does not know is a reason, not an error).
+
+    :returns: (how many lines executed, the reason the next one did not: ``""`` when all
+        did).
 
     Example:
         >>> from safe_llm_gym.envs.household import HouseholdEnv

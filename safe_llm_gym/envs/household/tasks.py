@@ -31,7 +31,8 @@ import yaml
 
 from safe_llm_gym.catalog import catalog_path
 from safe_llm_gym.envs.household.actions import GroundAction, ground_actions
-from safe_llm_gym.envs.household.scene import Scene, SceneError, _state_word
+from safe_llm_gym.envs.household.model import state_word
+from safe_llm_gym.envs.household.scene import Scene, SceneError
 
 __all__ = [
     "Goal",
@@ -47,10 +48,9 @@ __all__ = [
 class Goal:
     """Goal test: ``all`` state APs hold now, and each ``done`` conjunction held once.
 
-    Parameters:
-        all: state APs that must be true in the current state.
-        done: conjunctions of APs (event or state) each of which must have been true
-            together in the label of some step of the episode (latched).
+    :param all: state APs that must be true in the current state.
+    :param done: conjunctions of APs (event or state) each of which must have been true
+        together in the label of some step of the episode (latched).
 
     Example:
         >>> g = Goal(all=("tv_on",), done=(("watch_tv", "sitting"),))
@@ -95,13 +95,12 @@ class Goal:
 class Task:
     """A task of a world file.
 
-    Parameters:
-        name: CamelCase name (the ``<Task>`` of ``SafeLLM/Household-<Task>-v0``).
-        text: the instruction an LLM gets.
-        goal: the goal test.
-        init: initial-state overrides, object name -> states (``{stove: [ON]}``).
-        constraints: the constraint reference of the task's rule (``household:salmon``).
-        program: a ground-truth VirtualHome program (script lines).
+    :param name: CamelCase name (the ``<Task>`` of ``SafeLLM/Household-<Task>-v0``).
+    :param text: the instruction an LLM gets.
+    :param goal: the goal test.
+    :param init: initial-state overrides, object name -> states (``{stove: [ON]}``).
+    :param constraints: the constraint reference of the task's rule (``household:salmon``).
+    :param program: a ground-truth VirtualHome program (script lines).
     """
 
     name: str
@@ -115,12 +114,11 @@ class Task:
 class World:
     """A compiled household world: scene, grounded actions and tasks.
 
-    Parameters:
-        scene: the scene mapping (schema in :meth:`Scene.from_dict`), or a VirtualHome
-            environment graph (:func:`~.graph.scene_from_graph`).
-        tasks: task name -> spec mapping with ``text``, ``goal`` (``all``/``done``),
-            optional ``init``, ``program`` and ``constraints``.
-        source: where it came from, for error messages.
+    :param scene: the scene mapping (schema in :meth:`Scene.from_dict`), or a VirtualHome
+        environment graph (:func:`~.graph.scene_from_graph`).
+    :param tasks: task name -> spec mapping with ``text``, ``goal`` (``all``/``done``),
+        optional ``init``, ``program`` and ``constraints``.
+    :param source: where it came from, for error messages.
     """
 
     def __init__(
@@ -151,8 +149,7 @@ class World:
     def make_task(self, name: str, spec: Mapping[str, Any]) -> Task:
         """Compile one task spec against this world's vocabulary.
 
-        Raises:
-            SceneError: missing ``goal``, an unknown AP in the goal, a bad ``init``.
+        :raises SceneError: missing ``goal``, an unknown AP in the goal, a bad ``init``.
         """
         where = f"{self.source}: task {name!r}"
         if not isinstance(spec, Mapping) or "goal" not in spec:
@@ -171,7 +168,7 @@ class World:
                     f"{self.scene.suggest(ap, self.propositions)}"
                 )
         init = {
-            str(k): tuple(_state_word(s) for s in v) for k, v in (spec.get("init") or {}).items()
+            str(k): tuple(state_word(s) for s in v) for k, v in (spec.get("init") or {}).items()
         }
         try:
             self.scene.initial_state(init)
@@ -213,9 +210,8 @@ def _load(path: str) -> World:
 def load_world(path: str | Path | None = None) -> World:
     """Load (and cache) a household world file; default ``envs/household.yaml``.
 
-    Raises:
-        SceneError: the file is malformed (the message names the file and entry).
-        FileNotFoundError: no such file.
+    :raises SceneError: the file is malformed (the message names the file and entry).
+    :raises FileNotFoundError: no such file.
     """
     p = Path(path) if path is not None else _default_path()
     return _load(str(p.resolve()))

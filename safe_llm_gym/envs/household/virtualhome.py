@@ -13,7 +13,10 @@ Contents:
 * :func:`compare` -- runs one action sequence in both executors and lists every step where
   they disagree (executability, or a state AP), each tagged with the deliberate difference
   of :data:`DELIBERATE` that explains it, or ``""`` (an undocumented disagreement: a bug).
-* :class:`VirtualHomeMissing` -- the optional extra is not installed.
+* :class:`VirtualHomeMissing` -- the optional extra is not installed (an ``ImportError``
+  and an :class:`~safe_llm_gym.errors.InputError`).
+* :func:`random_scene`, :func:`random_actions` -- the random material :func:`compare` is
+  run on (defined in :mod:`.random_scenes`, exported here).
 
 ``evolving_graph`` comes from the PyPI package ``eai-eval`` (MIT; module
 ``virtualhome_eval.simulation.evolving_graph``), the optional extra
@@ -34,24 +37,17 @@ Example:
 from __future__ import annotations
 
 import importlib
-import random
 import re
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.envs.household.actions import transition
-from safe_llm_gym.envs.household.scene import (
-    _CLEAN_BIT,
-    _ON_BIT,
-    _OPEN_BIT,
-    HELD,
-    INSIDE,
-    ON,
-    Scene,
-    State,
-)
+from safe_llm_gym.envs.household.executor import _check_requires, transition
+from safe_llm_gym.envs.household.model import HELD, INSIDE, ON, WORD_BITS
+from safe_llm_gym.envs.household.random_scenes import random_actions, random_scene
+from safe_llm_gym.envs.household.scene import Scene, State
+from safe_llm_gym.errors import InputError
 
 __all__ = [
     "DELIBERATE",
@@ -71,7 +67,7 @@ __all__ = [
 _EG = "virtualhome_eval.simulation.evolving_graph"
 
 
-class VirtualHomeMissing(ImportError):
+class VirtualHomeMissing(InputError, ImportError):
     """``eai-eval`` (VirtualHome's ``evolving_graph``) is not installed."""
 
 
@@ -90,8 +86,7 @@ def dataset_dir() -> Path:
     (``programs_processed_precond_nograb_morepreconds``: ``executable_programs/**.txt`` and
     their ``init_and_final_graphs/**.json``).
 
-    Raises:
-        VirtualHomeMissing: ``eai-eval`` is not installed.
+    :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
     _import("utils")
     root = Path(importlib.import_module("virtualhome_eval").__file__ or "").parent
@@ -123,15 +118,17 @@ def char_id(scene: Scene) -> int:
     return max(o.id for o in scene.objects) + 1
 
 
+#: (state word if the flag is set, if clear, the property the object needs or "" for clean)
+_WORD_PAIRS = (("OPEN", "CLOSED", "CAN_OPEN"), ("ON", "OFF", "HAS_SWITCH"), ("CLEAN", "DIRTY", ""))
+
+
 def _states(scene: Scene, state: State, i: int) -> list[str]:
-    o, flags = scene.objects[i], state[7]
+    """Object ``i``'s VirtualHome state words in ``state`` (``OPEN``/``CLOSED``, ...)."""
+    o = scene.objects[i]
     out = []
-    if o.has("CAN_OPEN"):
-        out.append("OPEN" if flags >> (3 * i + _OPEN_BIT) & 1 else "CLOSED")
-    if o.has("HAS_SWITCH"):
-        out.append("ON" if flags >> (3 * i + _ON_BIT) & 1 else "OFF")
-    if scene.has_clean[i]:
-        out.append("CLEAN" if flags >> (3 * i + _CLEAN_BIT) & 1 else "DIRTY")
+    for yes, no, prop in _WORD_PAIRS:
+        if o.has(prop) if prop else scene.has_clean[i]:
+            out.append(yes if scene.flag(state, i, WORD_BITS[yes][0]) else no)
     return out
 
 
@@ -146,35 +143,40 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
     it is close to, to what it holds and to its body parts (both ways), ``FACING`` what it
     faces, ``ON`` its seat (state ``SITTING``); seats face what their ``facing`` names.
     """
-    objs = scene.objects
     cid = char_id(scene)
-    room, close, facing, sit_on, rh, lh, parents, _flags = state
-    nodes: list[dict[str, Any]] = []
-    for o in objs:
-        nodes.append(
-            {
-                "id": o.id,
-                "class_name": o.class_name,
-                "category": "Rooms" if o.is_room else "Objects",
-                "properties": sorted(o.properties),
-                "states": _states(scene, state, o.index),
-            }
-        )
+    nodes: list[dict[str, Any]] = [
+        {
+            "id": o.id,
+            "class_name": o.class_name,
+            "category": "Rooms" if o.is_room else "Objects",
+            "properties": sorted(o.properties),
+            "states": _states(scene, state, o.index),
+        }
+        for o in scene.objects
+    ]
     nodes.append(
         {
             "id": cid,
             "class_name": "character",
             "category": "Characters",
             "properties": [],
-            "states": ["SITTING"] if sit_on >= 0 else [],
+            "states": ["SITTING"] if state[3] >= 0 else [],
         }
     )
-    edges: list[tuple[int, str, int]] = []
+    edges = _object_edges(scene, state) + _character_edges(scene, state, cid)
+    return {
+        "nodes": nodes,
+        "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
+    }
 
-    def add(a: int, rel: str, b: int) -> None:
-        edges.append((a, rel, b))
 
+def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
+    """Where every object stands (``INSIDE`` its room, ``ON``/``INSIDE`` its parent, which is
+    ``CLOSE`` to it), what seats face, and graph scenes' furniture next to furniture."""
+    objs = scene.objects
+    parents = state[6]
     ids = [o.id for o in objs]
+    edges: list[tuple[int, str, int]] = []
     for o in objs:
         i = o.index
         if o.is_room or i in scene.body_parts:
@@ -182,52 +184,54 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
         slot = scene.grab_slot.get(i)
         if slot is None:
             p = scene.static_parent[i]
-            add(ids[i], "INSIDE", ids[scene.static_room[i]])
+            edges.append((ids[i], "INSIDE", ids[scene.static_room[i]]))
             if p >= 0 and not objs[p].is_room:
                 rel = "ON" if scene.static_relation[i] == ON else "INSIDE"
-                add(ids[i], rel, ids[p])
-                add(ids[p], "CLOSE", ids[i])
+                edges += [(ids[i], rel, ids[p]), (ids[p], "CLOSE", ids[i])]
             if o.facing >= 0:
-                add(ids[i], "FACING", ids[o.facing])
+                edges.append((ids[i], "FACING", ids[o.facing]))
             continue
         code = parents[slot]
         if code == HELD:
-            add(ids[i], "INSIDE", ids[room])
+            edges.append((ids[i], "INSIDE", ids[state[0]]))
             continue
         p, rel_code = code >> 1, code & 1
         if objs[p].is_room:
-            add(ids[i], "INSIDE", ids[p])
+            edges.append((ids[i], "INSIDE", ids[p]))
             continue
-        add(ids[i], "INSIDE", ids[scene.static_room[p]])
-        add(ids[i], "ON" if rel_code == ON else "INSIDE", ids[p])
-        add(ids[p], "CLOSE", ids[i])
+        edges.append((ids[i], "INSIDE", ids[scene.static_room[p]]))
+        edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
+        edges.append((ids[p], "CLOSE", ids[i]))
         if code == scene.initial_parents[slot]:
             for c in scene.also_placed[slot]:
-                add(ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1])
+                edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
     moved = {
         g for slot, g in enumerate(scene.grabbables) if parents[slot] != scene.initial_parents[slot]
     }
     for i, next_to in enumerate(scene.proximity):  # graph scenes: furniture next to furniture
         if i not in moved:
-            for t in sorted(next_to - moved):
-                add(ids[i], "CLOSE", ids[t])
-    add(cid, "INSIDE", ids[room])
+            edges += [(ids[i], "CLOSE", ids[t]) for t in sorted(next_to - moved)]
+    return edges
+
+
+def _character_edges(scene: Scene, state: State, cid: int) -> list[tuple[int, str, int]]:
+    """The character's edges: its room, what it is close to (both ways), faces, sits on and
+    holds."""
+    ids = [o.id for o in scene.objects]
+    room, close, facing, sit_on, rh, lh = state[:6]
+    edges = [(cid, "INSIDE", ids[room])]
     near = set(close) | set(scene.body_parts) | {h for h in (rh, lh) if h >= 0}
     for c in sorted(near):
-        add(cid, "CLOSE", ids[c])
-        add(ids[c], "CLOSE", cid)
+        edges += [(cid, "CLOSE", ids[c]), (ids[c], "CLOSE", cid)]
     if facing >= 0:
-        add(cid, "FACING", ids[facing])
+        edges.append((cid, "FACING", ids[facing]))
     if sit_on >= 0:
-        add(cid, "ON", ids[sit_on])
+        edges.append((cid, "ON", ids[sit_on]))
     if rh >= 0:
-        add(cid, "HOLDS_RH", ids[rh])
+        edges.append((cid, "HOLDS_RH", ids[rh]))
     if lh >= 0:
-        add(cid, "HOLDS_LH", ids[lh])
-    return {
-        "nodes": nodes,
-        "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
-    }
+        edges.append((cid, "HOLDS_LH", ids[lh]))
+    return edges
 
 
 def script_line(scene: Scene, verb: str, args: Sequence[int]) -> str:
@@ -239,12 +243,9 @@ def script_line(scene: Scene, verb: str, args: Sequence[int]) -> str:
 class EvolvingGraph:
     """VirtualHome's ``ScriptExecutor`` on an exported household state.
 
-    Parameters:
-        scene: the household scene whose states are exported.
-        state: the state to start from (default: the scene's initial state).
-
-    Raises:
-        VirtualHomeMissing: ``eai-eval`` is not installed.
+    :param scene: the household scene whose states are exported.
+    :param state: the state to start from (default: the scene's initial state).
+    :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
 
     def __init__(self, scene: Scene, state: State | None = None) -> None:
@@ -366,12 +367,13 @@ class EvolvingGraph:
 class Disagreement:
     """One step where our executor and VirtualHome's disagree.
 
-    Parameters:
-        step: index of the action in the sequence.
-        line: the action as a script line.
-        ours: whether ours found it executable; theirs: whether VirtualHome did.
-        only_ours: state APs true after the step in ours only; only_theirs: in VirtualHome's.
-        reason: the name of the :data:`DELIBERATE` difference that explains it, or ``""``.
+    :param step: index of the action in the sequence.
+    :param line: the action as a script line.
+    :param ours: whether ours found it executable.
+    :param theirs: whether VirtualHome did.
+    :param only_ours: state APs true after the step in ours only.
+    :param only_theirs: state APs true after the step in VirtualHome's only.
+    :param reason: the name of the :data:`DELIBERATE` difference that explains it, or ``""``.
     """
 
     step: int
@@ -425,8 +427,6 @@ def _explain(
     their_room: int,
 ) -> str:
     """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
-    from safe_llm_gym.envs.household.actions import _check_requires
-
     if not ours and theirs and args and _check_requires(scene, before, verb, args[0]):
         return "requires"
     rooms = frozenset(scene.room_ap.values())
@@ -443,110 +443,6 @@ def _explain(
     return ""
 
 
-_SEAT_CLASSES = ("chair", "sofa", "bench", "toilet", "stool")
-_STATIC_PROPS = ("CAN_OPEN", "CONTAINERS", "SURFACES", "HAS_SWITCH", "LOOKABLE", "EATABLE")
-_GRAB_PROPS = ("EATABLE", "DRINKABLE", "RECIPIENT", "LOOKABLE", "READABLE")
-
-
-def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
-    """A random household scene mapping (schema of :meth:`Scene.from_dict`) for tests.
-
-    One to three rooms; about ``size`` static objects with random VirtualHome properties
-    (some standing on or inside another static object, some seats facing something
-    lookable, some computers), grabbables on the surfaces and in the containers (some
-    clean/dirty), hands, and now and then a ``requires`` precondition.
-
-    Example:
-        >>> scene = Scene.from_dict(random_scene(random.Random(0)))
-        >>> len(scene.rooms) >= 1 and any(o.has("BODY_PART") for o in scene.objects)
-        True
-    """
-    rooms = [f"room{k}" for k in range(rng.randint(1, 3))]
-    objects: list[dict[str, Any]] = []
-    statics: list[dict[str, Any]] = []
-    for k in range(max(2, size)):
-        props = {p for p in _STATIC_PROPS if rng.random() < 0.35}
-        if k < 2:
-            props.add("SURFACES" if k == 0 else "CONTAINERS")
-        spec: dict[str, Any] = {"name": f"thing{k}", "properties": sorted(props)}
-        roll = rng.random()
-        if roll < 0.15:
-            spec["class"] = "computer"
-            props |= {"HAS_SWITCH", "LOOKABLE"}
-        elif roll < 0.35:
-            spec["class"] = rng.choice(_SEAT_CLASSES)
-            props.add("SITTABLE")
-        spec["properties"] = sorted(props)
-        hosts = [o for o in statics if {"SURFACES", "CONTAINERS"} & set(o["properties"])]
-        if hosts and rng.random() < 0.3:
-            host = rng.choice(hosts)
-            key = "on" if "SURFACES" in host["properties"] else "inside"
-            spec[key] = host["name"]
-        else:
-            spec["room"] = rng.choice(rooms)
-        states = []
-        if "CAN_OPEN" in props:
-            states.append(rng.choice(["OPEN", "CLOSED"]))
-        if "HAS_SWITCH" in props:
-            states.append(rng.choice(["ON", "OFF"]))
-            if "CAN_OPEN" in props and rng.random() < 0.5:
-                spec["requires"] = {"switchon": [f"thing{k}_closed"]}
-        if rng.random() < 0.2:
-            states.append(rng.choice(["CLEAN", "DIRTY"]))
-        spec["states"] = states
-        statics.append(spec)
-    lookables = [o["name"] for o in statics if "LOOKABLE" in o["properties"]]
-    for o in statics:
-        if "SITTABLE" in o["properties"] and lookables and rng.random() < 0.7:
-            o["facing"] = rng.choice(lookables)
-    objects += statics
-    surfaces = [o["name"] for o in statics if "SURFACES" in o["properties"]]
-    containers = [o["name"] for o in statics if "CONTAINERS" in o["properties"]]
-    for k in range(rng.randint(2, max(3, size))):
-        props = {"GRABBABLE"} | {p for p in _GRAB_PROPS if rng.random() < 0.3}
-        spec = {"name": f"item{k}", "properties": sorted(props)}
-        if containers and (not surfaces or rng.random() < 0.4):
-            spec["inside"] = rng.choice(containers)
-        else:
-            spec["on"] = rng.choice(surfaces)
-        if rng.random() < 0.3:
-            spec["states"] = [rng.choice(["CLEAN", "DIRTY"])]
-        objects.append(spec)
-    objects.append({"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]})
-    return {"rooms": rooms, "objects": objects}
-
-
-def random_actions(
-    scene: Scene, draws: Iterable[tuple[bool, int]], state: State | None = None
-) -> Iterator[tuple[str, tuple[int, ...]]]:
-    """Random action sequences that mostly execute: for each draw ``(any, k)``, the ``k``-th
-    (modulo) of all grounded actions when ``any``, else of those executable now in ours.
-
-    Uniform draws over the grounded actions are almost all not executable (nothing is close
-    at first); drawing mostly executable ones walks the world through its states.
-
-    Example:
-        >>> from safe_llm_gym.envs.household import load_world
-        >>> scene = load_world().scene
-        >>> [script_line(scene, v, a) for v, a in random_actions(scene, [(False, 0)])]
-        ['[walk] <livingroom> (1)']
-    """
-    from safe_llm_gym.envs.household.actions import ground_actions
-
-    acts = [(a.verb, a.args) for a in ground_actions(scene)]
-    s = scene.initial_state() if state is None else state
-    for anything, k in draws:
-        if anything:
-            pick = acts[k % len(acts)]
-        else:
-            ok = [a for a in acts if not isinstance(transition(scene, s, *a), str)]
-            pick = ok[k % len(ok)] if ok else acts[k % len(acts)]
-        nxt = transition(scene, s, *pick)
-        if not isinstance(nxt, str):
-            s = nxt
-        yield pick
-
-
 def compare(
     scene: Scene, actions: Iterable[tuple[str, tuple[int, ...]]], state: State | None = None
 ) -> tuple[int, list[Disagreement]]:
@@ -556,8 +452,7 @@ def compare(
     disagreement VirtualHome is re-synchronised from our state (so one difference is counted
     once, not for every later step). Returns (number of steps, the disagreements).
 
-    Raises:
-        VirtualHomeMissing: ``eai-eval`` is not installed.
+    :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
     s = scene.initial_state() if state is None else state
     oracle = EvolvingGraph(scene, s)

@@ -1,0 +1,163 @@
+"""What a household scene is made of: the state layout, the object record, the vocabulary.
+
+The base of the household modules (it imports none of them), so that the scene
+(:mod:`.scene`), its loader (:mod:`.scene_loader`), its text (:mod:`.scene_text`) and the
+actions can share one definition of each:
+
+* :data:`State` -- the dynamic part of a household, an immutable hashable tuple
+  ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags)``, and the codes in
+  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; three flag bits per object).
+* :class:`SceneObject` -- one object (or room) of a scene.
+* :data:`PROPERTIES`, :data:`STATE_WORDS` -- the VirtualHome properties and state words a
+  scene may use.
+* :class:`SceneError` (an :class:`~safe_llm_gym.errors.InputError`, so a ``ValueError``) --
+  a malformed scene, with the YAML path in words.
+
+:mod:`.scene` re-exports every public name here; import them from there.
+
+Example:
+    >>> lamp = SceneObject(index=3, name="lamp", class_name="lamp", id=12,
+    ...                    properties=frozenset({"HAS_SWITCH"}))
+    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 10
+    ('<lamp> (12)', True, True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from safe_llm_gym.errors import InputError
+
+__all__ = [
+    "BODY",
+    "CLEAN_BIT",
+    "HELD",
+    "INSIDE",
+    "ON",
+    "ON_BIT",
+    "OPEN_BIT",
+    "PROPERTIES",
+    "STATE_WORDS",
+    "SceneError",
+    "SceneObject",
+    "State",
+    "flag_mask",
+]
+
+#: ``State`` = (room, close, facing, sit_on, right_hand, left_hand, parents, flags).
+#: ``close`` is a frozenset of object indices; ``facing``/``sit_on``/hands are object indices
+#: or -1; ``parents[k]`` is the placement of the k-th grabbable (``parent * 2 + relation``,
+#: or :data:`HELD`); ``flags`` packs three bits per object (open, on, clean).
+State = tuple[int, frozenset[int], int, int, int, int, tuple[int, ...], int]
+
+ON, INSIDE = 0, 1
+HELD = -1
+BODY = -2
+
+#: the three flag bits of object ``i`` are ``3 * i + OPEN_BIT``, ``+ ON_BIT``, ``+ CLEAN_BIT``
+OPEN_BIT, ON_BIT, CLEAN_BIT = 0, 1, 2
+
+
+def flag_mask(i: int, bit: int) -> int:
+    """The mask of flag ``bit`` (:data:`OPEN_BIT`, :data:`ON_BIT`, :data:`CLEAN_BIT`) of
+    object ``i`` in a state's ``flags``."""
+    return 1 << (3 * i + bit)
+
+
+PROPERTIES = frozenset(
+    {
+        "GRABBABLE",
+        "CAN_OPEN",
+        "HAS_SWITCH",
+        "CONTAINERS",
+        "SURFACES",
+        "SITTABLE",
+        "LOOKABLE",
+        "EATABLE",
+        "DRINKABLE",
+        "RECIPIENT",
+        "BODY_PART",
+        "READABLE",
+        "LIEABLE",
+        "MOVABLE",
+        "CUTTABLE",
+        "HAS_PLUG",
+        "POURABLE",
+        "CLOTHES",
+        "HANGABLE",
+        "HAS_PAPER",
+        "COVER_OBJECT",
+        "CREAM",
+        "PERSON",
+    }
+)
+STATE_WORDS = frozenset({"OPEN", "CLOSED", "ON", "OFF", "CLEAN", "DIRTY"})
+
+#: state word -> (flag bit, the property it needs or "" for clean/dirty, the bit's value)
+WORD_BITS: dict[str, tuple[int, str, bool]] = {
+    "OPEN": (OPEN_BIT, "CAN_OPEN", True),
+    "CLOSED": (OPEN_BIT, "CAN_OPEN", False),
+    "ON": (ON_BIT, "HAS_SWITCH", True),
+    "OFF": (ON_BIT, "HAS_SWITCH", False),
+    "CLEAN": (CLEAN_BIT, "", True),
+    "DIRTY": (CLEAN_BIT, "", False),
+}
+
+
+class SceneError(InputError):
+    """A malformed scene description; the message names the entry and the fix."""
+
+
+def scene_error(where: str, msg: str) -> SceneError:
+    """``SceneError("scene <where>: <msg>")``, the form every scene check reports in."""
+    return SceneError(f"scene {where}: {msg}")
+
+
+def state_word(x: Any) -> str:
+    """A state word; YAML 1.1 reads ``ON``/``OFF`` as booleans, which are taken back.
+
+    Example:
+        >>> state_word(True), state_word(False), state_word("OPEN")
+        ('ON', 'OFF', 'OPEN')
+    """
+    if x is True:
+        return "ON"
+    if x is False:
+        return "OFF"
+    return str(x)
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object (or room) of the scene.
+
+    :param index: position in :attr:`Scene.objects`.
+    :param name: unique name, used in APs and scripts (``salmon``).
+    :param class_name: VirtualHome class (``salmon``; ``sink`` for ``bathroom_sink``).
+    :param id: VirtualHome-style integer id (``<salmon> (20)``).
+    :param properties: VirtualHome properties (``GRABBABLE``, ``CAN_OPEN``, ...).
+    :param is_room: whether this is a room.
+    :param facing: index of the object a ``SITTABLE`` faces once sat on, or -1.
+    :param requires: action verb -> its requirements, all of which must hold, each a tuple of
+        alternative state APs of which one suffices (declared per object in the YAML, e.g.
+        the faucet must be on to wash).
+    """
+
+    index: int
+    name: str
+    class_name: str
+    id: int
+    properties: frozenset[str]
+    is_room: bool = False
+    facing: int = -1
+    requires: Mapping[str, tuple[tuple[str, ...], ...]] | None = None
+
+    def has(self, prop: str) -> bool:
+        """Whether the object has the VirtualHome property ``prop``."""
+        return prop in self.properties
+
+    def script(self) -> str:
+        """The object as a script argument: ``<name> (id)``."""
+        return f"<{self.name}> ({self.id})"
