@@ -115,6 +115,9 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}
 
+    # Deliberate repeat: the keyword parameters end like the other worlds' envs' (world,
+    # render_mode, info_text; `duplicates` pairs this with tabletop/env.py by shape): each
+    # env's keywords are its API, spelled out so that help() and type checkers see them.
     def __init__(
         self,
         task: str = "Salmon",

@@ -7,6 +7,7 @@ Contents:
 * :data:`HANDLERS` -- verb -> the function that checks its preconditions and applies its
   effects (one per verb of :data:`~.actions.VERBS`; ``putin``/``putback``/``drop`` share one).
 * :data:`SEAT_CAPACITY`, :func:`seat_capacity` -- how many things a seat takes.
+* :func:`unmet_requirement` -- which of an object's ``requires`` preconditions fails.
 
 Preconditions follow VirtualHome's symbolic executor (``evolving_graph/execution.py``):
 
@@ -62,7 +63,14 @@ from safe_llm_gym.envs.household.model import (
 )
 from safe_llm_gym.envs.household.scene import Scene
 
-__all__ = ["HANDLERS", "SEAT_CAPACITY", "Handler", "seat_capacity", "transition"]
+__all__ = [
+    "HANDLERS",
+    "SEAT_CAPACITY",
+    "Handler",
+    "seat_capacity",
+    "transition",
+    "unmet_requirement",
+]
 
 
 #: How many things (objects put on it) a seat of a VirtualHome class takes; others take 1.
@@ -93,7 +101,9 @@ def _o(scene: Scene, i: int) -> str:
     return f"<{scene.objects[i].name}>"
 
 
-def _check_requires(scene: Scene, state: State, verb: str, i: int) -> str:
+def unmet_requirement(scene: Scene, state: State, verb: str, i: int) -> str:
+    """The first of object ``i``'s ``requires`` entries for ``verb`` that ``state`` does not
+    meet, in words (``"[wash] <plate> needs faucet_on"``), or ``""``."""
     req = scene.objects[i].requires
     if not req or verb not in req:
         return ""
@@ -224,7 +234,7 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     hand = _free_hand(state)
     if hand < 0:
         return "both hands are full: [putback], [putin] or [drop] something before [grab]"
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     new_parents = parents[:slot] + (HELD,) + parents[slot + 1 :]
@@ -254,7 +264,7 @@ def _set_flag(
         return f"{_o(scene, x)} is already {word}"
     if blocked:
         return blocked
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     new_flags = (flags | mask) if value else (flags & ~mask)
@@ -303,7 +313,7 @@ def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
             code = dest * 2 + INSIDE
         else:
             code = dest * 2 + ON
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     new_parents = parents[:slot] + (code,) + parents[slot + 1 :]
@@ -323,7 +333,7 @@ def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     on_it = scene.static_on_count[x] + parents.count(x * 2 + ON)
     if on_it >= seat_capacity(scene.objects[x].class_name):
         return f"there is no room on {_o(scene, x)}: take things off it before [sit]"
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     return (room, close, scene.objects[x].facing, x, rh, lh, parents, flags)
@@ -332,7 +342,7 @@ def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
 def _turnto(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     room, close, _facing, sit_on, rh, lh, parents, flags = state
     x = args[0]
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     return (room, close, x, sit_on, rh, lh, parents, flags)
@@ -342,7 +352,7 @@ def _lookat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Sta
     facing, x = state[2], args[0]
     if facing != x and (facing < 0 or scene.objects[facing].facing != x):
         return f"you do not face {_o(scene, x)}: [turnto] it before [lookat]"
-    return _check_requires(scene, state, verb, x) or state
+    return unmet_requirement(scene, state, verb, x) or state
 
 
 def _watch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -356,7 +366,7 @@ def _watch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
     if _inside_closed(scene, state, x):
         p = scene.parent_of(state, x)
         return f"{_o(scene, x)} is inside {_o(scene, p)}, which is closed: open it first"
-    return _check_requires(scene, state, verb, x) or state
+    return unmet_requirement(scene, state, verb, x) or state
 
 
 def _wash(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -364,7 +374,7 @@ def _wash(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
-    why = _check_requires(scene, state, verb, x)
+    why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
     return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT))
@@ -374,14 +384,14 @@ def _drink(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
     x = args[0]
     if state[4] != x and state[5] != x:
         return f"you are not holding {_o(scene, x)}: [grab] it before [drink]"
-    return _check_requires(scene, state, verb, x) or state
+    return unmet_requirement(scene, state, verb, x) or state
 
 
 def _eat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
-    return _check_requires(scene, state, verb, x) or state
+    return unmet_requirement(scene, state, verb, x) or state
 
 
 #: verb -> its handler (every verb of :data:`~.actions.VERBS`, in its order; :func:`transition`

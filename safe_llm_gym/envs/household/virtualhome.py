@@ -43,7 +43,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.envs.household.executor import _check_requires, transition
+from safe_llm_gym.envs.household.executor import transition, unmet_requirement
 from safe_llm_gym.envs.household.model import HELD, INSIDE, ON, WORD_BITS
 from safe_llm_gym.envs.household.random_scenes import random_actions, random_scene
 from safe_llm_gym.envs.household.scene import Scene, State
@@ -427,7 +427,7 @@ def _explain(
     their_room: int,
 ) -> str:
     """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
-    if not ours and theirs and args and _check_requires(scene, before, verb, args[0]):
+    if not ours and theirs and args and unmet_requirement(scene, before, verb, args[0]):
         return "requires"
     rooms = frozenset(scene.room_ap.values())
     if args and their_room != scene.room_of(before, args[0]):
