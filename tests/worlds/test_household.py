@@ -415,3 +415,23 @@ def test_constructor_arguments_are_recorded_for_gymnasium():
     made = gym.make("SafeLLM/Household-Salmon-v0", info_text=False)
     assert made.unwrapped._saved_kwargs["task"] == "Salmon"
     assert made.unwrapped._saved_kwargs["info_text"] is False
+
+
+@pytest.mark.parametrize("obj, message", [
+    ({"name": "hands", "properties": ["BODY_PART", "GRABBABLE"]},
+     "'hands': a GRABBABLE object cannot also be CONTAINERS/SURFACES/BODY_PART"),
+    ({"name": "t", "room": ["k"]}, "'t': expected the name of an object or room, got \\['k'\\]"),
+    ({"name": "t", "room": "k", "properties": "SURFACES"},
+     "'t': 'properties' is a list, e.g. \\[SURFACES\\], got 'SURFACES'"),
+    ({"name": "t", "room": "k", "properties": ["CAN_OPEN"], "states": "OPEN"},
+     "'t': 'states' is a list, e.g. \\[OPEN\\], got 'OPEN'"),
+    ({"name": "s", "room": "k", "properties": ["SITTABLE"], "facing": ["t"]},
+     "'s' facing: expected the name of an object or room, got \\['t'\\]"),
+    ({"name": "t", "room": "k", "properties": ["HAS_SWITCH"], "requires": {"switchon": "t_on"}},
+     "'t' requires.switchon: expected a list of state APs, e.g. \\[t_on\\], got 't_on'"),
+])
+def test_malformed_scene_entries_are_scene_errors_not_crashes(obj, message):
+    with pytest.raises(SceneError, match=message):
+        Scene.from_dict({"rooms": ["k"], "objects": [obj]})
+    with pytest.raises(SceneError, match="'start': expected the name of an object or room"):
+        Scene.from_dict({"rooms": ["k"], "start": [], "objects": []})

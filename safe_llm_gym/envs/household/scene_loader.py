@@ -120,7 +120,7 @@ def _read_specs(data: Any) -> tuple[list[Any], list[str], list[Mapping[str, Any]
             raise scene_error(f"objects[{k}]", f"expected a mapping with a 'name', got {spec!r}")
         # YAML 1.1 reads the key `on` as True: take it back
         spec = {("on" if key is True else key): v for key, v in spec.items()}
-        if "states" in spec:
+        if isinstance(spec.get("states"), list):
             spec["states"] = [state_word(x) for x in spec["states"]]
         names.append(str(spec["name"]))
         specs.append(spec)
@@ -141,6 +141,8 @@ def _index_names(names: Sequence[str]) -> dict[str, int]:
 
 def _ref(index: Mapping[str, int], where: str, nm: Any) -> int:
     """The index of the object or room ``nm`` (a :class:`SceneError` with the closest names)."""
+    if not isinstance(nm, str):
+        raise scene_error(where, f"expected the name of an object or room, got {nm!r}")
     if nm not in index:
         close = difflib.get_close_matches(str(nm), list(index), n=3)
         hint = f" (closest: {', '.join(close)})" if close else ""
@@ -148,18 +150,26 @@ def _ref(index: Mapping[str, int], where: str, nm: Any) -> int:
     return index[nm]
 
 
+def _word_list(where: str, key: str, spec: Mapping[str, Any]) -> list[Any]:
+    """``spec[key]`` (default: empty), which must be a list (of properties, of states)."""
+    words = spec.get(key, [])
+    if not isinstance(words, list):
+        raise scene_error(where, f"'{key}' is a list, e.g. [{words}], got {words!r}")
+    return words
+
+
 def _properties(name: str, spec: Mapping[str, Any]) -> frozenset[str]:
-    pr = frozenset(str(x) for x in spec.get("properties", []))
+    pr = frozenset(str(x) for x in _word_list(f"object {name!r}", "properties", spec))
     bad = pr - PROPERTIES
     if bad:
         raise scene_error(
             f"object {name!r}",
             f"unknown properties {sorted(bad)}; expected some of {sorted(PROPERTIES)}",
         )
-    if "GRABBABLE" in pr and pr & {"CONTAINERS", "SURFACES"}:
+    if "GRABBABLE" in pr and pr & {"CONTAINERS", "SURFACES", "BODY_PART"}:
         raise scene_error(
             f"object {name!r}",
-            "a GRABBABLE object cannot also be CONTAINERS/SURFACES in this model",
+            "a GRABBABLE object cannot also be CONTAINERS/SURFACES/BODY_PART in this model",
         )
     return pr
 
@@ -244,7 +254,7 @@ def _flags(
     flags = 0
     has_clean = [False] * len(names)
     for i, spec in enumerate(specs):
-        states = [str(s) for s in spec.get("states", [])]
+        states = [str(s) for s in _word_list(f"object {names[i]!r}", "states", spec)]
         bad_s = set(states) - STATE_WORDS
         if bad_s:
             raise scene_error(f"object {names[i]!r}", f"unknown states {sorted(bad_s)}")
@@ -280,6 +290,12 @@ def _object(
     req_raw = spec.get("requires", {}) or {}
     if not isinstance(req_raw, Mapping):
         raise scene_error(f"object {names[i]!r}", "'requires' maps a verb to a list of APs")
+    for verb, items in req_raw.items():
+        if not isinstance(items, list):
+            raise scene_error(
+                f"object {names[i]!r} requires.{verb}",
+                f"expected a list of state APs, e.g. [{items}], got {items!r}",
+            )
     req = {
         str(verb): tuple(tuple(alt.strip() for alt in str(item).split("|")) for item in items)
         for verb, items in req_raw.items()
