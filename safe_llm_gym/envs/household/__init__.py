@@ -3,7 +3,9 @@
 Contents:
 
 * :class:`HouseholdEnv` -- the Gymnasium env (``SafeLLM/Household-<Task>-v0``).
-* :class:`Scene`, :class:`SceneError` -- the scene model (:mod:`.scene`).
+* :class:`Scene`, :class:`SceneError` -- the scene model (:mod:`.scene`; the state layout
+  and object record it shares with the other modules in :mod:`.model`, its loader's checks
+  in :mod:`.scene_loader`, its text for an LLM in :mod:`.scene_text`).
 * :func:`parse_script_line`, :func:`ground_actions`, :data:`VERBS`, :class:`ScriptError` --
   actions in VirtualHome script form (:mod:`.actions`).
 * :func:`transition` -- the symbolic executor: each verb's VirtualHome preconditions and
@@ -12,7 +14,10 @@ Contents:
   (``envs/household.yaml``: scene + tasks) (:mod:`.tasks`).
 * :mod:`.virtualhome` -- the bridge to VirtualHome's own symbolic executor
   (``evolving_graph``, optional extra ``[virtualhome]``): scenes exported as VirtualHome
-  environment graphs, action sequences run in both executors and compared step by step.
+  environment graphs, action sequences run in both executors and compared step by step
+  (on the random scenes and action sequences of :mod:`.random_scenes`).
+* :mod:`.graph` -- VirtualHome environment graphs and program files as scenes and scripts;
+  :mod:`.generate` -- generated (non-benchmark) tasks.
 
 Checked against VirtualHome: ``tests/worlds/test_virtualhome.py`` runs random action
 sequences on the benchmark scene and on generated scenes in ours and in ``evolving_graph``
