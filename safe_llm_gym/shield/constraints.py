@@ -7,26 +7,11 @@ Contents:
   obstacle-capable APs and the region each stands for; :meth:`ConstraintSet.load` reads a
   catalog entry, :meth:`ConstraintSet.validate` checks it against an env's AP vocabulary.
 * :func:`as_constraint_set` -- coerce what users pass as ``constraints=``.
-* :class:`ConstraintError` (a ``ValueError``) and :class:`ConstraintWarning`.
+* :class:`ConstraintError` (an :class:`~safe_llm_gym.errors.InputError`, so a ``ValueError``)
+  and :class:`ConstraintWarning`.
 
-Schema of a ``shields/<file>.yaml`` file::
-
-    description: Rules of the toy world.        # optional, free text
-    obstacles:                                  # optional: obstacle-capable AP -> region name
-      in_lava: lava
-    rules:                                      # required: list of rules
-      - name: never_lava                        # unique, non-empty
-        ltl: G !in_lava                         # Spot syntax (safe_llm_gym.ltl.parse)
-        description: The robot never steps into lava.
-    sets:                                       # optional: named subsets, e.g. one per task
-      fetch: [never_lava]                       # list of rule names ...
-      deliver:                                  # ... or a mapping
-        description: Rules of the Deliver task.
-        rules: [never_lava]
-
-The reference ``"toy"`` names every rule of ``shields/toy.yaml``; ``"toy:fetch"`` names the
-set ``fetch`` of that file; a path to a ``.yaml`` file (optionally followed by ``:set``)
-works too.
+The YAML format of ``shields/<file>.yaml`` and the references ``"toy"``, ``"toy:fetch"``
+are described in :mod:`safe_llm_gym.shield.rule_files`, which reads them.
 
 Example:
     >>> cs = ConstraintSet.from_rules([("safe", "G !in_lava", "Never enter lava.")])
@@ -51,9 +36,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeAlias, overload
 
+from safe_llm_gym.errors import InputError
 from safe_llm_gym.ltl import Formula, LTLSyntaxError, diagnose, is_satisfiable, parse
 from safe_llm_gym.ltl.compose import connected_groups
-from safe_llm_gym.shield._yaml import LocatedDict, load_located
+from safe_llm_gym.shield._yaml import LocatedDict
 
 __all__ = [
     "Constraint",
@@ -65,7 +51,7 @@ __all__ = [
 ]
 
 
-class ConstraintError(ValueError):
+class ConstraintError(InputError):
     """A rule or a rule set is invalid (bad LTL, unknown AP, unsatisfiable, bad YAML)."""
 
 
@@ -92,11 +78,10 @@ def _diagnose(text: str) -> Any:
 class Constraint:
     """One safety rule: a name, an LTL formula and the rule in plain English.
 
-    Args:
-        name: unique name of the rule within its set (used in ``info`` and feedback).
-        formula: the rule, a :class:`~safe_llm_gym.ltl.Formula` or Spot-syntax text.
-        description: the rule in words (what the LLM is told when it breaks it).
-        where: ``"file:line:column"`` the rule was read from ("" if built in code).
+    :param name: unique name of the rule within its set (used in ``info`` and feedback).
+    :param formula: the rule, a :class:`~safe_llm_gym.ltl.Formula` or Spot-syntax text.
+    :param description: the rule in words (what the LLM is told when it breaks it).
+    :param where: ``"file:line:column"`` the rule was read from ("" if built in code).
 
     Example:
         >>> c = Constraint("open_first", "!grab_salmon W open_microwave", "Open it first.")
@@ -165,13 +150,12 @@ def _brief(value: object) -> str:
 class ConstraintSet(Sequence[Constraint]):
     """An ordered collection of :class:`Constraint` with unique names.
 
-    Args:
-        constraints: the rules.
-        name: how the set is referred to (``"toy:fetch"``); "" for ad-hoc sets.
-        obstacles: obstacle-capable AP -> the region it stands for (informational; the env's
-            ``obstacle_propositions`` decides what FindObstacle may report).
-        description: free text.
-        source: the YAML file it came from ("" if built in code).
+    :param constraints: the rules.
+    :param name: how the set is referred to (``"toy:fetch"``); "" for ad-hoc sets.
+    :param obstacles: obstacle-capable AP -> the region it stands for (informational; the env's
+        ``obstacle_propositions`` decides what FindObstacle may report).
+    :param description: free text.
+    :param source: the YAML file it came from ("" if built in code).
 
     Example:
         >>> cs = ConstraintSet.from_rules([("a", "G !p"), ("b", "!q W r", "r before q")])
@@ -262,9 +246,8 @@ class ConstraintSet(Sequence[Constraint]):
         """Build a set from ``Constraint`` objects, ``(name, ltl[, description])`` tuples or
         ``{"name", "ltl", "description"}`` mappings.
 
-        Raises:
-            TypeError: an item is none of those.
-            ConstraintError: bad LTL or duplicate names.
+        :raises TypeError: an item is none of those.
+        :raises ConstraintError: bad LTL or duplicate names.
         """
         out: list[Constraint] = []
         for i, rule in enumerate(rules):
@@ -285,12 +268,12 @@ class ConstraintSet(Sequence[Constraint]):
     def load(cls, ref: str | Path) -> ConstraintSet:
         """Load a set from the catalog (``"toy"``, ``"toy:fetch"``) or from a YAML path.
 
-        Raises:
-            FileNotFoundError: no such catalog entry or file (lists what exists).
-            ConstraintError: the YAML is malformed (message names file, line and column).
+        :raises FileNotFoundError: no such catalog entry or file (lists what exists).
+        :raises ConstraintError: the YAML is malformed (message names file, line and column).
         """
-        path, set_name = _resolve_ref(ref)
-        return _load_file(str(path), set_name)
+        from safe_llm_gym.shield.rule_files import load_rule_file  # it imports this module
+
+        return load_rule_file(ref)
 
     def select(self, names: Iterable[str]) -> ConstraintSet:
         """The subset with the given rule names (in the order given)."""
@@ -315,10 +298,9 @@ class ConstraintSet(Sequence[Constraint]):
         * a rule that can never be violated at run time (no bad prefix) or is valid ->
           :class:`ConstraintWarning` with the reason.
 
-        Args:
-            propositions: the env's vocabulary (``env.unwrapped.propositions``).
-            check_satisfiable: run the (possibly costly) satisfiability checks.
-            warn: emit warnings for rules that can never be violated.
+        :param propositions: the env's vocabulary (``env.unwrapped.propositions``).
+        :param check_satisfiable: run the (possibly costly) satisfiability checks.
+        :param warn: emit warnings for rules that can never be violated.
         """
         vocab = tuple(propositions)
         known = frozenset(vocab)
@@ -452,161 +434,6 @@ def _rule_from_mapping(rule: Mapping[str, Any], what: str) -> Constraint:
             f"sentence; quote it in YAML), got {_brief(description)}"
         )
     return Constraint(name, ltl, description, at("ltl"))
-
-
-def _resolve_ref(ref: str | Path) -> tuple[Path, str | None]:
-    from safe_llm_gym.catalog import catalog_path
-
-    if isinstance(ref, Path):
-        return ref, None
-    if not isinstance(ref, str) or not ref:
-        raise TypeError(f"a constraint set reference must be a non-empty str, got {ref!r}")
-    base, set_name = ref, None
-    if ":" in ref:
-        head, tail = ref.rsplit(":", 1)
-        if tail and "/" not in tail and "\\" not in tail:
-            base, set_name = head, tail
-    if base.endswith((".yaml", ".yml")) or "/" in base:
-        path = Path(base)
-    else:
-        folder = catalog_path("shields")
-        path = folder / f"{base}.yaml"
-        if not path.is_file():
-            known = sorted(p.stem for p in folder.glob("*.yaml"))
-            raise FileNotFoundError(
-                f"no constraint file {base!r} in {folder}; known: {', '.join(known) or '(none)'}"
-            )
-    if not path.is_file():
-        raise FileNotFoundError(f"constraint file {str(path)!r} does not exist")
-    return path, set_name
-
-
-@functools.lru_cache(maxsize=256)
-def _load_file(path: str, set_name: str | None) -> ConstraintSet:
-    try:
-        doc = load_located(path)
-    except ValueError as err:  # invalid YAML, not UTF-8, or over a limit (located)
-        raise ConstraintError(str(err)) from None
-    if not isinstance(doc, LocatedDict):
-        raise ConstraintError(f"{path}:1:1: expected a mapping with a 'rules' list")
-    unknown = set(doc) - {"description", "obstacles", "rules", "sets"}
-    if unknown:
-        raise ConstraintError(
-            f"{doc.where()}: unknown top-level key(s) {', '.join(sorted(unknown))}; expected "
-            "description, obstacles, rules, sets"
-        )
-    rules_doc = doc.get("rules")
-    if not isinstance(rules_doc, list) or not rules_doc:
-        raise ConstraintError(f"{doc.where('rules')}: 'rules' must be a non-empty list of rules")
-    rules: list[Constraint] = []
-    for i, item in enumerate(rules_doc):
-        if not isinstance(item, Mapping):
-            raise ConstraintError(f"{doc.where('rules')}: rule #{i} must be a mapping")
-        rules.append(_rule_from_mapping(item, f"rule #{i}"))
-    obstacles = doc.get("obstacles")
-    if obstacles is None:
-        obstacles = {}
-    if not isinstance(obstacles, Mapping):
-        raise ConstraintError(
-            f"{doc.where('obstacles')}: 'obstacles' must map AP -> region, got {_brief(obstacles)}"
-        )
-    for ap_name, region in obstacles.items():
-        if not isinstance(region, str):
-            where = (obstacles.where(ap_name) if isinstance(obstacles, LocatedDict)
-                     else doc.where("obstacles"))
-            raise ConstraintError(
-                f"{where}: obstacle {ap_name!r} must name its region (a string), got "
-                f"{_brief(region)}"
-            )
-    description = _text(doc, "description", "the file's 'description'")
-    stem = Path(path).stem
-    full = ConstraintSet(
-        rules, name=stem, obstacles=dict(obstacles), description=description, source=path
-    )
-    sets = _sets(doc, full)
-    if set_name is None:
-        return full
-    if set_name not in sets:
-        known = ", ".join(sorted(sets))
-        raise KeyError(f"{path}: no set {set_name!r}; sets: {known or '(none)'}")
-    chosen, set_description = sets[set_name]
-    return ConstraintSet(
-        chosen,
-        name=f"{stem}:{set_name}",
-        obstacles=full.obstacles,
-        description=set_description or full.description,
-        source=path,
-    )
-
-
-def _text(doc: LocatedDict, key: str, what: str) -> str:
-    """The optional free-text value ``doc[key]`` ("" when absent or empty)."""
-    value = doc.get(key)
-    if value is None:
-        return ""
-    if not isinstance(value, str):
-        raise ConstraintError(
-            f"{doc.where(key)}: {what} must be a string (quote it in YAML), got {_brief(value)}"
-        )
-    return value
-
-
-def _sets(
-    doc: LocatedDict, full: ConstraintSet
-) -> dict[str, tuple[list[Constraint], str]]:
-    """Every set of the file, checked: name -> (rules, description)."""
-    sets = doc.get("sets")
-    if sets is None:
-        return {}
-    if not isinstance(sets, LocatedDict):
-        raise ConstraintError(
-            f"{doc.where('sets')}: 'sets' must map each set name to its rule names (or to a "
-            f"mapping with 'description' and 'rules'), got {_brief(sets)}"
-        )
-    out: dict[str, tuple[list[Constraint], str]] = {}
-    for set_name, entry in sets.items():
-        where = sets.where(set_name)
-        if not set_name.strip() or any(ch in set_name for ch in ":/\\"):
-            raise ConstraintError(
-                f"{where}: set name {set_name!r} must be non-empty and free of ':', '/' and "
-                "'\\' (it is referred to as FILE.yaml:NAME)"
-            )
-        description = ""
-        if isinstance(entry, LocatedDict):
-            unknown = set(entry) - {"description", "rules"}
-            if unknown:
-                raise ConstraintError(
-                    f"{where}: set {set_name!r}: unknown key(s) {', '.join(sorted(unknown))}; "
-                    "a set mapping has 'description' and 'rules'"
-                )
-            description = _text(entry, "description", f"set {set_name!r}: 'description'")
-            if "rules" not in entry:
-                raise ConstraintError(f"{where}: set {set_name!r}: missing key 'rules'")
-            where = entry.where("rules")
-            entry = entry["rules"]
-        if not isinstance(entry, list):
-            raise ConstraintError(
-                f"{where}: set {set_name!r} must list rule names, got {_brief(entry)}"
-            )
-        chosen: list[Constraint] = []
-        for item in entry:
-            if isinstance(item, Mapping):
-                chosen.append(_rule_from_mapping(item, f"set {set_name!r}"))
-            elif not isinstance(item, str):
-                raise ConstraintError(
-                    f"{where}: set {set_name!r} must list rule names (strings), got "
-                    f"{_brief(item)} (quote it in YAML)"
-                )
-            elif item in full.names:
-                chosen.append(full[item])
-            else:
-                close = difflib.get_close_matches(item, full.names, n=3, cutoff=0.5)
-                raise ConstraintError(
-                    f"{where}: set {set_name!r} names unknown rule {item!r}"
-                    + (f" (closest: {', '.join(close)})" if close else "")
-                )
-        out[set_name] = (chosen, description)
-    return out
 
 
 ConstraintsLike: TypeAlias = (

@@ -47,9 +47,8 @@ class Fallback(Protocol):
 class RankedAction(int):
     """A discrete action together with the policy's ranking of all actions (best first).
 
-    Args:
-        action: the chosen action (the ``int`` value).
-        ranking: candidate actions, best first (``action`` need not be first).
+    :param action: the chosen action (the ``int`` value).
+    :param ranking: candidate actions, best first (``action`` need not be first).
 
     Example:
         >>> a = RankedAction(2, [2, 0, 1])
@@ -83,9 +82,8 @@ class RankedAction(int):
 class RankedOrRandomFallback:
     """Default fallback: next-ranked safe action, else a seeded random safe action.
 
-    Args:
-        seed: seed of the fallback's own generator (re-seeded by ``reset(seed=)``).
-        n_samples: for non-discrete spaces, how many samples to try before giving up.
+    :param seed: seed of the fallback's own generator (re-seeded by ``reset(seed=)``).
+    :param n_samples: for non-discrete spaces, how many samples to try before giving up.
     """
 
     def __init__(self, seed: int | None = None, n_samples: int = 64) -> None:

@@ -40,17 +40,15 @@ Labeller = Callable[[Any, Any, float, bool, dict[str, Any]], Iterable[str]]
 class LabellingWrapper(gym.Wrapper[Any, Any, Any, Any], gym.utils.RecordConstructorArgs):
     """Adds ``propositions``, ``obstacle_propositions`` and ``info["labels"]`` to an env.
 
-    Args:
-        env: any env.
-        propositions: the AP vocabulary the labeller may report.
-        labeller: maps a step's ``(observation, action, reward, terminated, info)`` to the
-            set of AP names true after it (must be deterministic for shielding).
-        obstacle_propositions: the APs FindObstacle may report (a subset of propositions).
+    :param env: any env.
+    :param propositions: the AP vocabulary the labeller may report.
+    :param labeller: maps a step's ``(observation, action, reward, terminated, info)`` to the
+        set of AP names true after it (must be deterministic for shielding).
+    :param obstacle_propositions: the APs FindObstacle may report (a subset of propositions).
 
-    Raises:
-        ValueError: a labeller reports an AP outside ``propositions`` (at that step), or
-            ``obstacle_propositions`` is not a subset of ``propositions``.
-        TypeError: ``labeller`` is not callable.
+    :raises ValueError: a labeller reports an AP outside ``propositions`` (at that step), or
+        ``obstacle_propositions`` is not a subset of ``propositions``.
+    :raises TypeError: ``labeller`` is not callable.
     """
 
     def __init__(

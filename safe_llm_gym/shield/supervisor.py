@@ -38,6 +38,7 @@ import numpy as np
 import numpy.typing as npt
 
 from safe_llm_gym.ltl import Monitor, Verdict, build_monitor
+from safe_llm_gym.ltl.tables import MonitorTables
 from safe_llm_gym.shield.constraints import ConstraintError, ConstraintSet, as_constraint_set
 
 __all__ = ["LabelBatch", "Rejection", "Supervisor", "Violation", "Label", "as_label"]
@@ -45,7 +46,6 @@ __all__ = ["LabelBatch", "Rejection", "Supervisor", "Violation", "Label", "as_la
 Label = frozenset[str]
 """A label: the set of AP names true at one step."""
 
-_VIOLATED = int(Verdict.VIOLATED)
 _VERDICT_NAMES = {int(v): v.name for v in Verdict}
 _LETTER_CACHE_SIZE = 1 << 16
 
@@ -153,14 +153,13 @@ def _monitor(ltl: str) -> Monitor:
 class Supervisor:
     """Monitors a set of rules over a trace of labels and vets candidate actions.
 
-    Args:
-        constraints: the rules (anything :func:`~safe_llm_gym.shield.as_constraint_set`
-            takes: a ConstraintSet, ``(name, ltl, description)`` tuples, ``"toy:fetch"``).
-        propositions: the env's AP vocabulary; when given, the rules are validated against it
-            (unknown AP -> error with suggestions; unsatisfiable -> error; never violable ->
-            warning).
-        obstacle_propositions: the APs :meth:`find_obstacles` may report by default.
-        check_satisfiable: run the satisfiability checks of validation.
+    :param constraints: the rules (anything :func:`~safe_llm_gym.shield.as_constraint_set`
+        takes: a ConstraintSet, ``(name, ltl, description)`` tuples, ``"toy:fetch"``).
+    :param propositions: the env's AP vocabulary; when given, the rules are validated against it
+        (unknown AP -> error with suggestions; unsatisfiable -> error; never violable ->
+        warning).
+    :param obstacle_propositions: the APs :meth:`find_obstacles` may report by default.
+    :param check_satisfiable: run the satisfiability checks of validation.
 
     Attributes:
         constraints: the :class:`ConstraintSet`. monitors: one monitor per rule, same order.
@@ -190,7 +189,7 @@ class Supervisor:
                 raise ConstraintError(f"{where}rule {c.name!r}: {err}") from err
         self.monitors: tuple[Monitor, ...] = tuple(monitors)
         self.rule_names: tuple[str, ...] = self.constraints.names
-        self._init_tables()
+        self.tables = MonitorTables(self.monitors)
         self._label_ids: dict[Label, int] = {}
         self._label_rows = np.zeros((64, len(self.monitors)), dtype=np.int64)
         self._label_gen = 0
@@ -202,56 +201,14 @@ class Supervisor:
         self.reset()
 
     # -- tables -----------------------------------------------------------------------------
-    def _init_tables(self) -> None:
-        ms = self.monitors
-        n = len(ms)
-        self._initial = np.array([m.initial for m in ms], dtype=np.int64)
-        full = [
-            isinstance(m.table, np.ndarray)
-            and m.table.ndim == 2
-            and m.table.shape == (m.n_states, 1 << len(m.aps))
-            for m in ms
-        ]
-        self._vectorised = all(full)
-        sizes = np.array([m.n_states for m in ms], dtype=np.int64)
-        # first state of each monitor in the flat tables (none without rules)
-        self._sbase = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)[:n]
-        self._fv = (
-            np.concatenate([np.asarray(m.verdicts, dtype=np.int8) for m in ms])
-            if n
-            else np.zeros(0, dtype=np.int8)
-        )
-        if self._vectorised and n:
-            widths = np.array([1 << len(m.aps) for m in ms], dtype=np.int64)
-            self._width = widths
-            self._tbase = np.concatenate([[0], np.cumsum(sizes * widths)[:-1]]).astype(np.int64)
-            self._ft = np.concatenate([np.asarray(m.table, dtype=np.int64).ravel() for m in ms])
-            # flat "bad letter" rows: one entry per (monitor, letter) for the current states
-            self._lbase = np.concatenate([[0], np.cumsum(widths)[:-1]]).astype(np.int64)
-            self._local = np.concatenate([np.arange(w, dtype=np.int64) for w in widths])
-            self._sbase_rep = np.repeat(self._sbase, widths)
-        else:
-            self._width = np.zeros(n, dtype=np.int64)
-            self._tbase = np.zeros(n, dtype=np.int64)
-            self._ft = np.zeros(0, dtype=np.int64)
-
     def _step(
         self, states: npt.NDArray[np.int64], letters: npt.NDArray[np.int64]
     ) -> npt.NDArray[np.int64]:
         """Elementwise next states; the last axis of both arrays indexes monitors."""
-        if self._vectorised:
-            out: npt.NDArray[np.int64] = self._ft[self._tbase + states * self._width + letters]
-            return out
-        nxt = np.empty(np.broadcast_shapes(states.shape, letters.shape), dtype=np.int64)
-        s = np.broadcast_to(states, nxt.shape)
-        ltr = np.broadcast_to(letters, nxt.shape)
-        for i, m in enumerate(self.monitors):
-            nxt[..., i] = m.step_batch(s[..., i], ltr[..., i])
-        return nxt
+        return self.tables.step(states, letters)
 
     def _violated(self, states: npt.NDArray[np.int64]) -> npt.NDArray[np.bool_]:
-        out: npt.NDArray[np.bool_] = self._fv[self._sbase + states] == _VIOLATED
-        return out
+        return self.tables.violated(states)
 
     def label_id(self, label: Iterable[str]) -> int:
         """A small integer naming ``label`` (row of the cached letter table)."""
@@ -279,7 +236,7 @@ class Supervisor:
     # -- state ------------------------------------------------------------------------------
     def reset(self) -> None:
         """Back to the monitors' initial states; clears :attr:`trace` and :attr:`history`."""
-        self.states: npt.NDArray[np.int64] = self._initial.copy()
+        self.states: npt.NDArray[np.int64] = self.tables.initial.copy()
         self._already = self._violated(self.states)
         self.key: bytes = self.states.tobytes()
         self.trace = []
@@ -310,10 +267,8 @@ class Supervisor:
 
     def verdicts(self) -> dict[str, Verdict]:
         """Current verdict of each rule."""
-        return {
-            name: Verdict(int(self._fv[b + s]))
-            for name, b, s in zip(self.rule_names, self._sbase, self.states, strict=True)
-        }
+        codes = self.tables.verdict_codes(self.states)
+        return {name: Verdict(c) for name, c in zip(self.rule_names, codes, strict=True)}
 
     def verdict_names(self) -> dict[str, str]:
         """Current verdict of each rule as its name (``"UNDECIDED"`` ...); a fresh dict."""
@@ -322,9 +277,9 @@ class Supervisor:
         if cached is None:
             if len(self._verdict_cache) >= _LETTER_CACHE_SIZE:
                 self._verdict_cache.clear()
+            codes = self.tables.verdict_codes(self.states)
             cached = {
-                name: _VERDICT_NAMES[int(self._fv[b + s])]
-                for name, b, s in zip(self.rule_names, self._sbase, self.states, strict=True)
+                name: _VERDICT_NAMES[c] for name, c in zip(self.rule_names, codes, strict=True)
             }
             self._verdict_cache[key] = cached
         return dict(cached)
@@ -359,13 +314,12 @@ class Supervisor:
 
         Nothing is committed. An empty list means the labels are safe.
 
-        Args:
-            labels: one label (a set of AP names; a list of strings also counts as one label)
-                or the sequence of labels an action emits (``[]``: no label, nothing breaks).
-            action, action_name: recorded in the returned violations.
+        :param labels: one label (a set of AP names; a list of strings also counts as one label)
+            or the sequence of labels an action emits (``[]``: no label, nothing breaks).
+        :param action: recorded in the returned violations.
+        :param action_name: recorded in the returned violations.
 
-        Returns:
-            one :class:`Violation` per rule, at the first label that makes it VIOLATED.
+        :returns: one :class:`Violation` per rule, at the first label that makes it VIOLATED.
         """
         return self._violations(_as_labels(labels), action, action_name, self.states)[0]
 
@@ -404,10 +358,9 @@ class Supervisor:
         anyway without it) is left out: every AP would "break" it, and reporting them all
         would make the motion planner avoid every region for nothing.
 
-        Args:
-            label: the base label of the action about to execute (its event APs and the state
-                APs that hold while it runs).
-            candidates: APs to try (default: :attr:`obstacle_propositions`).
+        :param label: the base label of the action about to execute (its event APs and the state
+            APs that hold while it runs).
+        :param candidates: APs to try (default: :attr:`obstacle_propositions`).
 
         Example:
             >>> sup = Supervisor([("tool_first", "!in_area1 W in_tool")],
@@ -449,18 +402,15 @@ class Supervisor:
                     letters[a, k] = self.letters(label)
                     valid[a, k] = True
         flat = None
-        if self._vectorised and m and width == 1 and bool(valid.all()):
-            flat = letters[:, 0, :] + self._lbase
+        if self.tables.vectorised and m and width == 1 and bool(valid.all()):
+            flat = self.tables.flat_letters(letters[:, 0, :])
         return LabelBatch(letters, valid, flat)
 
     def _bad_letters(self) -> npt.NDArray[np.bool_]:
         """Flat bool table over (monitor, letter): the letter makes the monitor VIOLATED now."""
         bad = self._bad_cache.get(self.key)
         if bad is None:
-            rows = np.repeat(self._tbase + self.states * self._width, self._width) + self._local
-            nxt = self._ft[rows]
-            already = np.repeat(self._already, self._width)
-            bad = np.logical_and(self._fv[self._sbase_rep + nxt] == _VIOLATED, ~already)
+            bad = self.tables.bad_letters(self.states, self._already)
             if len(self._bad_cache) >= _LETTER_CACHE_SIZE:
                 self._bad_cache.clear()
             self._bad_cache[self.key] = bad
@@ -482,12 +432,10 @@ class Supervisor:
     def safe_actions(self, batch: LabelBatch | Sequence[Any]) -> npt.NDArray[np.bool_]:
         """Which candidate actions are safe, in one vectorised pass over all of them.
 
-        Args:
-            batch: a :class:`LabelBatch` from :meth:`encode`, or the label sequences of the
-                actions (``batch[a]`` is action ``a``'s label or list of labels).
+        :param batch: a :class:`LabelBatch` from :meth:`encode`, or the label sequences of the
+            actions (``batch[a]`` is action ``a``'s label or list of labels).
 
-        Returns:
-            bool array, True where executing the action's labels violates no rule.
+        :returns: bool array, True where executing the action's labels violates no rule.
 
         Example:
             >>> sup = Supervisor([("r", "G !lava")])
