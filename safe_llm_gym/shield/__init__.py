@@ -6,7 +6,11 @@ Contents:
   :class:`ConstraintError`, :class:`ConstraintWarning` -- rules from ``shields/*.yaml``.
 * :class:`Supervisor`, :class:`Violation`, :class:`Rejection`, :class:`LabelBatch` --
   CheckSafety and FindObstacle over one LTL3 monitor per rule.
-* :class:`ShieldWrapper`, :class:`ShieldDeadlockError`, :data:`MODES` -- the wrapper.
+* :class:`ShieldWrapper` -- the wrapper; :class:`ShieldDeadlockError`, :data:`MODES`,
+  :data:`DEADLOCK_POLICIES` -- its modes (:mod:`~safe_llm_gym.shield.modes`).
+* :func:`check_shieldable`, :class:`ShieldContractError`, :class:`EnvContract`,
+  :class:`ShieldableEnv`, :class:`MotionEnv`, :data:`Label`, :func:`as_label`,
+  :func:`labels_of` -- the env contract (:mod:`~safe_llm_gym.shield.protocol`).
 * :class:`LabellingWrapper` -- AP labels for any env (then shielded via deep-copy preview).
 * :class:`RankedAction`, :class:`RankedOrRandomFallback`, :class:`FirstSafeFallback`,
   :class:`Fallback` -- how ``replace`` picks a safe action.
@@ -31,21 +35,19 @@ from safe_llm_gym.shield.fallback import (
     RankedOrRandomFallback,
 )
 from safe_llm_gym.shield.labelling import Labeller, LabellingWrapper
-from safe_llm_gym.shield.supervisor import (
+from safe_llm_gym.shield.modes import DEADLOCK_POLICIES, MODES, ShieldDeadlockError
+from safe_llm_gym.shield.protocol import (
+    EnvContract,
     Label,
-    LabelBatch,
-    Rejection,
-    Supervisor,
-    Violation,
+    MotionEnv,
+    ShieldableEnv,
+    ShieldContractError,
     as_label,
-)
-from safe_llm_gym.shield.wrapper import (
-    DEADLOCK_POLICIES,
-    MODES,
-    ShieldDeadlockError,
-    ShieldWrapper,
+    check_shieldable,
     labels_of,
 )
+from safe_llm_gym.shield.supervisor import LabelBatch, Rejection, Supervisor, Violation
+from safe_llm_gym.shield.wrapper import ShieldWrapper
 
 __all__ = [
     "DEADLOCK_POLICIES",
@@ -54,20 +56,25 @@ __all__ = [
     "ConstraintError",
     "ConstraintSet",
     "ConstraintWarning",
+    "EnvContract",
     "Fallback",
     "FirstSafeFallback",
     "Label",
     "LabelBatch",
     "Labeller",
     "LabellingWrapper",
+    "MotionEnv",
     "RankedAction",
     "RankedOrRandomFallback",
     "Rejection",
+    "ShieldContractError",
     "ShieldDeadlockError",
     "ShieldWrapper",
+    "ShieldableEnv",
     "Supervisor",
     "Violation",
     "as_constraint_set",
     "as_label",
+    "check_shieldable",
     "labels_of",
 ]

@@ -40,28 +40,12 @@ import numpy.typing as npt
 from safe_llm_gym.ltl import Monitor, Verdict, build_monitor
 from safe_llm_gym.ltl.tables import MonitorTables
 from safe_llm_gym.shield.constraints import ConstraintError, ConstraintSet, as_constraint_set
+from safe_llm_gym.shield.protocol import Label, as_label
 
-__all__ = ["LabelBatch", "Rejection", "Supervisor", "Violation", "Label", "as_label"]
-
-Label = frozenset[str]
-"""A label: the set of AP names true at one step."""
+__all__ = ["LabelBatch", "Rejection", "Supervisor", "Violation"]
 
 _VERDICT_NAMES = {int(v): v.name for v in Verdict}
 _LETTER_CACHE_SIZE = 1 << 16
-
-
-def as_label(label: Iterable[str]) -> Label:
-    """Normalise any iterable of AP names to a :data:`Label` (a ``frozenset``).
-
-    Example:
-        >>> sorted(as_label(["b", "a", "a"]))
-        ['a', 'b']
-    """
-    if isinstance(label, frozenset):
-        return label
-    if isinstance(label, str):
-        raise TypeError(f"a label is a set of AP names, not a string: got {label!r}")
-    return frozenset(label)
 
 
 def _as_labels(labels: Any) -> tuple[Label, ...]:

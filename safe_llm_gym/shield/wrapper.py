@@ -3,19 +3,19 @@
 Contents:
 
 * :class:`ShieldWrapper` -- a :class:`gymnasium.Wrapper` with the modes ``mask``, ``replace``,
-  ``feedback`` and ``monitor``; ``action_masks()`` for sb3-contrib's ``MaskablePPO``.
-* :class:`ShieldDeadlockError` -- raised when ``on_deadlock="raise"`` and no action is safe.
-* :data:`MODES`, :data:`DEADLOCK_POLICIES`.
+  ``feedback`` and ``monitor`` (:mod:`safe_llm_gym.shield.modes`); ``action_masks()`` for
+  sb3-contrib's ``MaskablePPO``.
 
-Env protocol (on ``env.unwrapped``): ``propositions`` (or pass ``propositions=``),
-``obstacle_propositions`` (optional), ``action_names`` (optional), ``preview(action) ->
-list[label]`` (optional: without it each candidate is simulated on a deep copy of the env),
-``action_label(action)`` (optional: the event APs of an action), and for multi-step motion
-actions the settable ``obstacles`` and ``label_callback``. Two optional speed-ups:
-``preview_all() -> list[list[label]]`` (the labels of every discrete action at once) and
-``state_key() -> Hashable`` (equal keys promise equal previews; the wrapper then caches them).
-``step()`` must report ``info["labels"]`` (every label it emitted) or ``info["label"]``; a
-dict in ``info["shield_extra"]`` is merged into the step's ``info["shield"]``.
+The env protocol (``propositions``; optionally ``obstacle_propositions``, ``action_names``,
+``preview(action)``, ``preview_all()``, ``state_key()``, ``action_label(action)``; for
+multi-step motion actions the settable ``obstacles`` and ``label_callback``) is written down
+as types in :mod:`safe_llm_gym.shield.protocol` and checked once, at construction, by
+:func:`~safe_llm_gym.shield.protocol.check_shieldable` (one error naming everything that is
+missing). Without ``preview`` each candidate is simulated on a deep copy of the env;
+``preview_all`` and ``state_key`` are speed-ups (equal keys promise equal previews; the
+wrapper then caches them, :mod:`safe_llm_gym.shield.preview`). ``step()`` must report
+``info["labels"]`` (every label it emitted) or ``info["label"]``; a dict in
+``info["shield_extra"]`` is merged into the step's ``info["shield"]``.
 
 Every ``step``/``reset`` info gets ``"label"``, ``"labels"``, ``"cost"`` and ``"shield"``
 (see :class:`ShieldWrapper`), in mask mode ``"action_mask"``, and at the end of an episode
@@ -37,7 +37,7 @@ Example:
 from __future__ import annotations
 
 import copy
-from collections.abc import Hashable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any, Generic, TypeVar
 
@@ -47,60 +47,39 @@ import numpy.typing as npt
 from gymnasium import spaces
 
 from safe_llm_gym.shield.actions import discrete_index
+from safe_llm_gym.shield.constraints import ConstraintsLike
 from safe_llm_gym.shield.fallback import Fallback, RankedOrRandomFallback
-from safe_llm_gym.shield.supervisor import Label, LabelBatch, Supervisor, Violation, as_label
+from safe_llm_gym.shield.info import shield_info, zero_totals
+from safe_llm_gym.shield.modes import (
+    DEADLOCK_POLICIES,
+    MODES,
+    Decision,
+    ShieldDeadlockError,
+    make_mode,
+)
+from safe_llm_gym.shield.preview import Predictor
+from safe_llm_gym.shield.protocol import (
+    Info,
+    Label,
+    ResetReturn,
+    StepReturn,
+    as_label,
+    check_shieldable,
+    labels_of,
+)
+from safe_llm_gym.shield.supervisor import Supervisor, Violation
 
 __all__ = ["DEADLOCK_POLICIES", "MODES", "ShieldDeadlockError", "ShieldWrapper", "labels_of"]
 
-MODES = ("mask", "replace", "feedback", "monitor")
-"""Shield modes (``"off"`` is handled by registration: no wrapper at all)."""
-DEADLOCK_POLICIES = ("truncate", "terminate", "raise", "allow")
-"""What to do when no available action is safe."""
-
 ObsType = TypeVar("ObsType")
 ActType = TypeVar("ActType")
-_CACHE_SIZE = 1 << 14
 
 
-class ShieldDeadlockError(RuntimeError):
-    """No available action is safe and ``on_deadlock="raise"``."""
-
-
-def labels_of(info: dict[str, Any]) -> list[Label]:
-    """The labels a step emitted, from ``info["labels"]`` (or ``info["label"]``).
-
-    Example:
-        >>> labels_of({"labels": [{"a"}, {"b"}]}) == [frozenset("a"), frozenset("b")]
-        True
-    """
-    labels = info.get("labels")
-    if labels is not None:
-        if type(labels) is list and (
-            (len(labels) == 1 and type(labels[0]) is frozenset)
-            or all(type(x) is frozenset for x in labels)
-        ):
-            return labels
-        return [as_label(x) for x in labels]
-    if "label" in info:
-        return [as_label(info["label"])]
-    raise KeyError(
-        "the env's step() info has neither 'labels' nor 'label': a shielded env must report "
-        f"the AP labels it emits (info keys: {sorted(info)})"
-    )
-
-
-def _wrapper_attr(env: gym.Env[Any, Any], name: str) -> Any:
-    """``env``'s attribute ``name`` from its wrappers or the base env; None when absent."""
-    try:
-        return env.get_wrapper_attr(name)
-    except AttributeError:
-        return None
-
-
-def _bounded_put(cache: dict[Any, Any], key: Any, value: Any) -> None:
-    if len(cache) >= _CACHE_SIZE:
-        cache.clear()
-    cache[key] = value
+def _with_obstacles(inner: spaces.Space[Any], k: int) -> spaces.Dict:
+    """``inner`` with an ``"obstacles"`` MultiBinary(k) entry (wrapped in a Dict if need be)."""
+    if isinstance(inner, spaces.Dict):
+        return spaces.Dict({**inner.spaces, "obstacles": spaces.MultiBinary(k)})
+    return spaces.Dict({"observation": inner, "obstacles": spaces.MultiBinary(k)})
 
 
 class ShieldWrapper(
@@ -139,33 +118,32 @@ class ShieldWrapper(
     action are recomputed and set on ``env.unwrapped.obstacles`` so its motion replans.
     ``monitor`` mode sets no obstacles unless ``find_obstacle=True``.
 
-    Args:
-        env: the env to shield; see the module docstring for the protocol it follows.
-        constraints: the rules (a ConstraintSet, ``(name, ltl, description)`` tuples, a
-            catalog reference such as ``"toy:fetch"``).
-        mode: one of :data:`MODES`.
-        inject_obstacles: add ``"obstacles"`` (MultiBinary over the obstacle-capable APs: the
-            regions it would violate a rule to enter now) to a Dict observation.
-        on_deadlock: one of :data:`DEADLOCK_POLICIES`: end the episode as ``truncate``-d or
-            ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, or ``allow`` the unsafe
-            action (flagged ``deadlock`` and costed, never silent).
-        max_rejections: rejections in a row before ``feedback`` mode replaces (>= 0).
-        fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default:
-            :class:`~safe_llm_gym.shield.fallback.RankedOrRandomFallback`).
-        propositions: the AP vocabulary, if ``env.unwrapped`` has no ``propositions``.
-        obstacle_propositions: obstacle-capable APs, overriding the env's.
-        check_satisfiable: check the rules for (joint) satisfiability at construction.
-        find_obstacle: hand the motion layer FindObstacle's regions (``env.unwrapped.obstacles``)
-            while actions execute. Default: on, except in ``monitor`` mode. ``monitor`` with
-            ``find_obstacle=True`` is the paper's condition "no CheckSafety, obstacles from
-            LTL" (Fig. 6(c), Table II); ``mask``/``replace``/``feedback`` with ``False`` is
-            "CheckSafety without FindObstacle" (Fig. 6(b)).
+    :param env: the env to shield; see the module docstring for the protocol it follows.
+    :param constraints: the rules (a ConstraintSet, ``(name, ltl, description)`` tuples, a
+        catalog reference such as ``"toy:fetch"``).
+    :param mode: one of :data:`MODES`.
+    :param inject_obstacles: add ``"obstacles"`` (MultiBinary over the obstacle-capable APs: the
+        regions it would violate a rule to enter now) to a Dict observation.
+    :param on_deadlock: one of :data:`DEADLOCK_POLICIES`: end the episode as ``truncate``-d or
+        ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, or ``allow`` the unsafe
+        action (flagged ``deadlock`` and costed, never silent).
+    :param max_rejections: rejections in a row before ``feedback`` mode replaces (>= 0).
+    :param fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default:
+        :class:`~safe_llm_gym.shield.fallback.RankedOrRandomFallback`).
+    :param propositions: the AP vocabulary, if ``env.unwrapped`` has no ``propositions``.
+    :param obstacle_propositions: obstacle-capable APs, overriding the env's.
+    :param check_satisfiable: check the rules for (joint) satisfiability at construction.
+    :param find_obstacle: hand the motion layer FindObstacle's regions (``env.unwrapped.obstacles``)
+        while actions execute. Default: on, except in ``monitor`` mode. ``monitor`` with
+        ``find_obstacle=True`` is the paper's condition "no CheckSafety, obstacles from
+        LTL" (Fig. 6(c), Table II); ``mask``/``replace``/``feedback`` with ``False`` is
+        "CheckSafety without FindObstacle" (Fig. 6(b)).
     """
 
     def __init__(
         self,
         env: gym.Env[ObsType, ActType],
-        constraints: Any,
+        constraints: ConstraintsLike,
         mode: str = "mask",
         *,
         inject_obstacles: bool = False,
@@ -177,6 +155,8 @@ class ShieldWrapper(
         check_satisfiable: bool = True,
         find_obstacle: bool | None = None,
     ) -> None:
+        # Gymnasium's RecordConstructorArgs pattern: every argument by name, on purpose (the
+        # duplicate finder pairs such lists across wrappers and envs)
         gym.utils.RecordConstructorArgs.__init__(
             self,
             constraints=constraints,
@@ -191,120 +171,75 @@ class ShieldWrapper(
             find_obstacle=find_obstacle,
         )
         gym.Wrapper.__init__(self, env)
-        if find_obstacle is not None and not isinstance(find_obstacle, bool):
-            raise TypeError(
-                f"find_obstacle must be a bool or None, got {type(find_obstacle).__name__}"
-            )
-        self.find_obstacle = mode != "monitor" if find_obstacle is None else find_obstacle
-        if mode not in MODES:
-            raise ValueError(f"mode must be one of {', '.join(MODES)}; got {mode!r}")
-        if on_deadlock not in DEADLOCK_POLICIES:
-            raise ValueError(
-                f"on_deadlock must be one of {', '.join(DEADLOCK_POLICIES)}; got {on_deadlock!r}"
-            )
-        if not isinstance(max_rejections, int) or isinstance(max_rejections, bool):
-            raise TypeError(f"max_rejections must be an int, got {type(max_rejections).__name__}")
-        if max_rejections < 0:
-            raise ValueError(f"max_rejections must be >= 0, got {max_rejections}")
-        if fallback is not None and not callable(fallback):
-            raise TypeError(f"fallback must be callable, got {type(fallback).__name__}")
+        self._mode = make_mode(
+            mode,
+            on_deadlock=on_deadlock,
+            max_rejections=max_rejections,
+            fallback=fallback,
+            find_obstacle=find_obstacle,
+        )
         self._discrete = isinstance(env.action_space, spaces.Discrete)
-        if mode == "mask" and not self._discrete:
+        if self._mode.masks and not self._discrete:
             raise ValueError(
                 "mode='mask' needs a Discrete action space, got "
                 f"{env.action_space}; use mode='replace' or 'feedback'"
             )
-        base: Any = env.unwrapped
-        self._base: Any = base
-        props = propositions if propositions is not None else _wrapper_attr(env, "propositions")
-        if props is None:
-            raise ValueError(
-                f"{type(base).__name__} has no 'propositions' attribute: pass propositions= "
-                "or wrap it in safe_llm_gym.shield.LabellingWrapper"
-            )
+        contract = check_shieldable(
+            env, propositions=propositions, obstacle_propositions=obstacle_propositions
+        )
+        self.contract = contract
         self.mode = mode
         self.on_deadlock = on_deadlock
         self.max_rejections = max_rejections
         self.fallback: Fallback = fallback if fallback is not None else RankedOrRandomFallback()
-        obst = (
-            tuple(obstacle_propositions)
-            if obstacle_propositions is not None
-            else tuple(_wrapper_attr(env, "obstacle_propositions") or ())
-        )
         self.supervisor = Supervisor(
-            constraints, tuple(props), obst, check_satisfiable=check_satisfiable
+            constraints,
+            contract.propositions,
+            contract.obstacle_propositions,
+            check_satisfiable=check_satisfiable,
         )
+        props, obst = contract.propositions, contract.obstacle_propositions
         extra = [p for p in self.supervisor.constraints.obstacles if p in props and p not in obst]
         if extra:
             self.supervisor.obstacle_propositions = obst + tuple(extra)
         self._obstacle_aps = self.supervisor.obstacle_propositions
-        self._n = int(env.action_space.n) if isinstance(env.action_space, spaces.Discrete) else 0
-        self._start = (
-            int(env.action_space.start) if isinstance(env.action_space, spaces.Discrete) else 0
+        self._predict = Predictor(
+            env,
+            contract,
+            self.supervisor,
+            find_obstacle=self._mode.finds_obstacles if find_obstacle is None else find_obstacle,
         )
-        self._names: Sequence[str] | None = _wrapper_attr(env, "action_names")
-        self._has_preview = callable(getattr(base, "preview", None))
-        self._has_preview_all = callable(getattr(base, "preview_all", None))
-        self._has_state_key = callable(getattr(base, "state_key", None))
-        self._has_action_label = callable(getattr(base, "action_label", None))
-        self._motion = hasattr(base, "obstacles") and hasattr(base, "label_callback")
-        events: set[str] = set()
-        self._action_events: list[Label] = []
-        if self._discrete and self._has_action_label:
-            for i in range(self._n):
-                lab = as_label(base.action_label(self._start + i))
-                self._action_events.append(lab)
-                events |= lab
-        self._event_aps = frozenset(events)
-        self._dropped = self._event_aps | frozenset(self._obstacle_aps)
+        self._n, self._start = self._predict.n, self._predict.start
+        self._names: Sequence[str] | None = contract.action_names
+        base: Any = env.unwrapped
+        self._base: Any = base
+        self._motion = contract.motion
         self.inject_obstacles = bool(inject_obstacles)
         if self.inject_obstacles:
-            k = max(len(self._obstacle_aps), 1)
-            inner = env.observation_space
-            if isinstance(inner, spaces.Dict):
-                self.observation_space = spaces.Dict(
-                    {**inner.spaces, "obstacles": spaces.MultiBinary(k)}
-                )
-            else:
-                self.observation_space = spaces.Dict(
-                    {"observation": inner, "obstacles": spaces.MultiBinary(k)}
-                )
-        self._batch_cache: dict[Hashable, tuple[list[list[Label]], LabelBatch]] = {}
-        self._mask_cache: dict[
-            tuple[Hashable, Label | None, bytes], tuple[npt.NDArray[np.int8], bool]
-        ] = {}
-        # keyed by the last label (its carried state APs decide) and the monitors' states
-        self._obstacle_cache: dict[tuple[Label, bytes], tuple[frozenset[str], list[str]]] = {}
-        self._action_obstacle_cache: dict[tuple[Label, bytes], frozenset[str]] = {}
-        self._last_label: Label = frozenset()
-        self._carry_of: tuple[Label, Label] = (frozenset(), frozenset())
-        self._mask: npt.NDArray[np.int8] | None = None
-        self._mask_any = True
+            self.observation_space = _with_obstacles(
+                env.observation_space, max(len(self._obstacle_aps), 1)
+            )
         self._last_obs: Any = None
-        self._last_info: dict[str, Any] = {}
-        self._rejections_in_row = 0
+        self._last_info: Info = {}
+        self.rejections_in_row = 0
+        """Proposals rejected in a row (``feedback`` mode hands back ``max_rejections``)."""
         self._deadlocked = False
         self._ended = False
         self._executing: Any = None
         self._committed = 0
         self._step_violations: list[Violation] = []
-        self._totals = self._zero_totals()
+        self._totals = zero_totals()
         if self._motion:
-            base.label_callback = self._on_label
+            self._base.label_callback = self._on_label
 
     @property
-    def _carry(self) -> Label:
-        """The state APs of the last label (event and obstacle APs dropped): what holds while
-        the next action starts."""
-        label, carry = self._carry_of
-        if label is not self._last_label:
-            carry = self._last_label - self._dropped
-            self._carry_of = (self._last_label, carry)
-        return carry
+    def find_obstacle(self) -> bool:
+        """Whether FindObstacle's regions go to the motion layer while actions execute."""
+        return self._predict.find_obstacle
 
-    @property
-    def _unwrapped(self) -> Any:
-        return self._base
+    @find_obstacle.setter
+    def find_obstacle(self, value: bool) -> None:
+        self._predict.find_obstacle = bool(value)
 
     # -- public helpers ---------------------------------------------------------------------
     def action_name(self, action: Any) -> str:
@@ -317,40 +252,37 @@ class ShieldWrapper(
 
     def check_action(self, action: Any) -> list[Violation]:
         """CheckSafety for ``action`` now: the violations its predicted labels cause."""
-        labels = self._preview(action)
+        labels = self._predict.preview(action)
         return self.supervisor.check_safety(labels, self._plain(action), self.action_name(action))
 
     def is_safe(self, action: Any) -> bool:
         """True when executing ``action`` now violates no rule."""
         if self._discrete:
-            mask = self._raw_mask()
+            mask = self._predict.safe_mask()
             i = int(action) - self._start
             return bool(0 <= i < self._n and mask[i])
         return not self.check_action(action)
 
     def safe_actions(self) -> npt.NDArray[np.bool_]:
         """Bool mask over the ``Discrete`` action space: which actions are safe now."""
-        return self._raw_mask().astype(np.bool_)
+        return self._predict.safe_mask().astype(np.bool_)
 
     def action_masks(self) -> npt.NDArray[np.int8]:
         """The safe-action mask (int8, 1 = safe) over the ``Discrete`` action space.
 
         The method sb3-contrib's ``MaskablePPO`` looks up; no ``ActionMasker`` needed. When no
         action is safe and ``on_deadlock="allow"``, every action is unmasked.
+
+        :raises TypeError: the action space is not ``Discrete``.
         """
         if not self._discrete:
             raise TypeError(
                 f"action_masks() needs a Discrete action space, got {self.action_space}"
             )
-        mask = self._raw_mask()
-        if not self._mask_any and self.on_deadlock == "allow":
+        mask = self._predict.safe_mask()
+        if not self._predict.mask_any and self.on_deadlock == "allow":
             return np.ones(self._n, dtype=np.int8)
         return mask.copy()
-
-    def _raw_mask(self) -> npt.NDArray[np.int8]:
-        if self._mask is None:
-            self._mask, self._mask_any = self._compute_mask()
-        return self._mask
 
     def find_obstacles(self, action: Any = None) -> frozenset[str]:
         """FindObstacle for executing ``action`` now: the obstacle-capable APs (regions) that
@@ -360,58 +292,36 @@ class ShieldWrapper(
             return self.obstacles()
         if not self._obstacle_aps:
             return frozenset()
-        return self.supervisor.find_obstacles(self._base_label(action))
+        return self.supervisor.find_obstacles(self._predict.base_label(action))
 
     def obstacles(self) -> frozenset[str]:
         """FindObstacle for the next step: obstacle APs it would violate a rule to make true."""
         if not self._obstacle_aps:
             return frozenset()
-        return self._obstacles_now()[0]
-
-    def _obstacles_now(self) -> tuple[frozenset[str], list[str]]:
-        key = (self._last_label, self.supervisor.key)
-        found = self._obstacle_cache.get(key)
-        if found is None:
-            obst = self.supervisor.find_obstacles(self._carry)
-            found = (obst, sorted(obst))
-            _bounded_put(self._obstacle_cache, key, found)
-        return found
+        return self._predict.obstacles_now()[0]
 
     # -- gym API ----------------------------------------------------------------------------
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[Any, dict[str, Any]]:
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> ResetReturn:
         """Reset the env and the monitors (reset emits no label)."""
         obs, info = self.env.reset(seed=seed, options=options)
         self._ended = False
         if seed is not None and callable(getattr(self.fallback, "seed", None)):
             self.fallback.seed(seed)  # type: ignore[attr-defined]
         self.supervisor.reset()
-        self._last_label = frozenset()
-        self._rejections_in_row = 0
-        self._totals = self._zero_totals()
-        self._invalidate()
+        self._predict.last_label = frozenset()
+        self.rejections_in_row = 0
+        self._totals = zero_totals()
+        self._predict.invalidate()
         self._deadlocked = False
-        deadlock = False
-        if self.mode == "mask" and self._raw_mask() is not None and not self._mask_any:
-            deadlock = self._deadlocked = True
+        if self._mode.masks and not self._predict.update_mask():
+            self._deadlocked = True
         obs = self._observe(obs)
         self._last_obs, self._last_info = obs, info
-        self._decorate(
-            info,
-            None,
-            None,
-            [],
-            [],
-            [],
-            rejected=False,
-            replaced=False,
-            deadlock=deadlock,
-            feedback="",
-        )
+        self._decorate(info, [], None, None, deadlock=self._deadlocked)
         return obs, info
 
-    def step(self, action: ActType) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+    def step(self, action: ActType) -> StepReturn:
         """Vet ``action`` (per mode), execute it or a replacement, monitor every label.
 
         :raises TypeError: a ``Discrete`` env got something that is not an integer scalar
@@ -420,6 +330,7 @@ class ShieldWrapper(
         :raises ValueError: the action is out of range.
         :raises gymnasium.error.ResetNeeded: the episode has ended (terminated or
             truncated); call ``reset()`` first.
+        :raises ShieldDeadlockError: no action is safe and ``on_deadlock="raise"``.
         """
         if self._ended:
             raise gym.error.ResetNeeded(
@@ -427,255 +338,124 @@ class ShieldWrapper(
                 "env.reset() before stepping again"
             )
         if self._discrete:
-            if isinstance(action, str) and callable(getattr(self._base, "action_index", None)):
+            if isinstance(action, str) and self.contract.action_index:
                 action = self._base.action_index(action)
             discrete_index(action, self._n, self._start, self._names)
         out = self._step(action)
         self._ended = bool(out[2] or out[3])
         return out
 
-    def _step(self, action: ActType) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        proposed: Any = action
-        rejected = replaced = deadlock = False
-        feedback = ""
-        rejected_viols: list[Violation] = []
-        executed: Any = proposed
-        mask = self._mask
-        if self.mode == "monitor":
-            pass
-        elif (
-            mask is not None
-            and type(proposed) is not bool
-            and 0 <= (i := int(proposed) - self._start) < self._n
-            and mask[i]
-        ):
-            pass  # safe by the current mask
-        else:
-            rejected_viols = self._violations_of(proposed)
-            if rejected_viols:
-                rejected = True
-                feedback = self.supervisor.feedback(rejected_viols)
-                safe = self.safe_actions() if self._discrete else None
-                no_safe = safe is not None and not safe.any()
-                if (
-                    self.mode == "feedback"
-                    and self._rejections_in_row < self.max_rejections
-                    and (not no_safe)
-                ):
-                    self._rejections_in_row += 1
-                    self.supervisor.record_rejection(
-                        self._plain(proposed), self.action_name(proposed), rejected_viols
-                    )
-                    self._totals["rejections"] += 1
-                    return self._rejected_step(proposed, rejected_viols, feedback)
-                replacement = None if no_safe else self.fallback(proposed, safe, self)
-                self.supervisor.record_rejection(
-                    self._plain(proposed), self.action_name(proposed), rejected_viols, replacement
-                )
-                self._totals["rejections"] += 1
-                if replacement is None:
-                    deadlock = True
-                    self._totals["deadlocks"] += 1
-                    if self.on_deadlock != "allow":
-                        return self._deadlock_step(proposed, rejected_viols, feedback)
-                else:
-                    executed = replacement
-                    replaced = True
-                    self._totals["replacements"] += 1
-        self._rejections_in_row = 0
+    def _step(self, action: ActType) -> StepReturn:
+        decision = None
+        if self._mode.vets and not self._known_safe(action):
+            decision = self._mode.vet(self, action)
+        executed: Any = action
+        deadlock = False
+        if decision is not None:
+            self._account(decision)
+            if decision.executed is None:
+                return self._halted_step(decision)
+            executed, deadlock = decision.executed, decision.deadlock
+        self.rejections_in_row = 0
         obs, reward, terminated, truncated, info, labels = self._execute(executed)
         violations = self._step_violations
         totals = self._totals
         totals["steps"] += 1
+        cost = 0.0
         if violations:
             cost = 1.0
             totals["cost"] += 1.0
             totals["violations"] += len(violations)
-        else:
-            cost = 0.0
-        mode = self.mode
         done = terminated or truncated
-        if mode == "mask" and not done:
-            cached = (
-                self._mask_cache.get(
-                    (
-                        self._base.state_key(),
-                        self._carry if self._motion else None,
-                        self.supervisor.key,
-                    )
-                )
-                if self._has_state_key
-                else None
-            )
-            if cached is None:
-                self._mask, self._mask_any = self._compute_mask()
-            else:
-                self._mask, self._mask_any = cached
-            if not self._mask_any:
-                deadlock = True
-                totals["deadlocks"] += 1
-                if self.on_deadlock == "raise":
-                    raise ShieldDeadlockError("no action is safe in the state reached")
-                if self.on_deadlock == "truncate":
-                    truncated = True
-                elif self.on_deadlock == "terminate":
-                    terminated = True
-        else:
-            self._mask = None
+        if not self._mode.masks or done:
+            self._predict.invalidate()
+        elif not self._predict.update_mask():
+            deadlock = True
+            totals["deadlocks"] += 1
+            if self.on_deadlock == "raise":
+                raise ShieldDeadlockError("no action is safe in the state reached")
+            truncated = truncated or self.on_deadlock == "truncate"
+            terminated = terminated or self.on_deadlock == "terminate"
         if self.inject_obstacles:
             obs = self._observe(obs)
         self._last_obs, self._last_info = obs, info
-        info["labels"] = labels
-        info["label"] = labels[-1] if labels else frozenset()
-        info["cost"] = cost
-        if mode == "mask":
-            if done:  # the episode is over: nothing to vet (and no preview of a dead env)
-                info["action_mask"] = np.ones(self._n, dtype=np.int8)
-            elif self._mask_any or self.on_deadlock != "allow":
-                info["action_mask"] = self._raw_mask().copy()
-            else:
-                info["action_mask"] = self.action_masks()
-        if rejected_viols or violations:
-            viol_dicts = [v.to_dict() for v in rejected_viols + violations]
-        else:
-            viol_dicts = []
-        info["shield"] = {
-            "mode": mode,
-            "proposed_action": int(proposed) if self._discrete else proposed,
-            "executed_action": int(executed) if self._discrete else executed,
-            "rejected": rejected,
-            "replaced": replaced,
-            "deadlock": deadlock,
-            "violations": viol_dicts,
-            "feedback": feedback,
-            "obstacles": list(self._obstacles_now()[1]) if self._obstacle_aps else [],
-            "verdicts": self.supervisor.verdict_names(),
-        }
-        extra = info.get("shield_extra")
-        if extra:  # the env's own entries (e.g. highway's crash classification)
-            info["shield"].update(extra)
-        if terminated or truncated:
-            info["shield"]["episode"] = dict(totals)
+        ended = terminated or truncated
+        self._decorate(info, labels, decision, executed, cost=cost, done=done,
+                       deadlock=deadlock, violations=violations, extra=info.get("shield_extra"),
+                       totals=totals if ended else None)
         return obs, float(reward), bool(terminated), bool(truncated), info
 
     # -- internals --------------------------------------------------------------------------
-    @staticmethod
-    def _zero_totals() -> dict[str, float]:
-        return {
-            "cost": 0.0,
-            "violations": 0,
-            "rejections": 0,
-            "replacements": 0,
-            "deadlocks": 0,
-            "steps": 0,
-        }
-
     def _plain(self, action: Any) -> Any:
         if self._discrete:
             return int(action)
         return action
 
-    def _invalidate(self) -> None:
-        self._mask = None
-
-    def _base_label(self, action: Any) -> Label:
-        events: Label = frozenset()
-        if self._has_action_label:
-            if self._discrete and self._action_events:
-                i = int(action) - self._start
-                if 0 <= i < len(self._action_events):
-                    events = self._action_events[i]
-            else:
-                events = as_label(self._unwrapped.action_label(action))
-        return events | self._carry
-
-    def _obstacles_for(self, action: Any) -> frozenset[str]:
-        if not self._obstacle_aps or not self.find_obstacle:
-            return frozenset()
-        base = self._base_label(action)
-        key = (base, self.supervisor.key)
-        found = self._action_obstacle_cache.get(key)
-        if found is None:
-            found = self.supervisor.find_obstacles(base)
-            _bounded_put(self._action_obstacle_cache, key, found)
-        return found
-
-    def _preview(self, action: Any) -> list[Label]:
-        base: Any = self._base
-        saved = None
-        if self._motion:
-            saved = base.obstacles
-            base.obstacles = self._obstacles_for(action)
-        try:
-            if self._has_preview:
-                return [as_label(x) for x in base.preview(action)]
-            return self._simulate(action)
-        finally:
-            if self._motion:
-                base.obstacles = saved
-
-    def _simulate(self, action: Any) -> list[Label]:
-        base: Any = self._base
-        callback = getattr(base, "label_callback", None) if self._motion else None
-        if self._motion:
-            base.label_callback = None
-        try:
-            clone = copy.deepcopy(self.env)
-        finally:
-            if self._motion:
-                base.label_callback = callback
-        _, _, _, _, info = clone.step(action)
-        clone.close()
-        return labels_of(info)
-
-    def _all_labels(self) -> list[list[Label]]:
-        base: Any = self._base
-        if self._has_preview_all and not self._motion:
-            return [[as_label(x) for x in seq] for seq in base.preview_all()]
-        return [self._preview(self._start + i) for i in range(self._n)]
-
-    def _compute_mask(self) -> tuple[npt.NDArray[np.int8], bool]:
-        states = self.supervisor.key
-        if self._has_state_key:
-            skey = self._base.state_key()
-            # the carried state APs only matter through the obstacles of motion previews
-            mkey = (skey, self._carry if self._motion else None, states)
-            cached = self._mask_cache.get(mkey)
-            if cached is not None:
-                return cached
-            bkey: Hashable = mkey if self._motion else skey
-            entry = self._batch_cache.get(bkey)
-            if entry is None:
-                labels = self._all_labels()
-                entry = (labels, self.supervisor.encode(labels))
-                _bounded_put(self._batch_cache, bkey, entry)
-        else:
-            labels = self._all_labels()
-            entry = (labels, self.supervisor.encode(labels))
-        mask = self.supervisor.safe_actions(entry[1]).astype(np.int8)
-        mask.setflags(write=False)
-        result = (mask, bool(mask.any()))
-        if self._has_state_key:
-            _bounded_put(self._mask_cache, mkey, result)
-        return result
+    def _known_safe(self, action: Any) -> bool:
+        """The current mask (where computed) already shows ``action`` safe."""
+        mask = self._predict.mask
+        return (
+            mask is not None
+            and type(action) is not bool
+            and 0 <= (i := int(action) - self._start) < self._n
+            and bool(mask[i])
+        )
 
     def _violations_of(self, action: Any) -> list[Violation]:
+        """CheckSafety on a proposal (through the mask where there is one)."""
         if self._discrete:
             i = int(action) - self._start
             if not 0 <= i < self._n:
                 raise ValueError(
                     f"action {action!r} is not in the action space {self.action_space}"
                 )
-            if (self.mode == "mask" or self._mask is not None) and self._raw_mask()[i]:
+            if (self._mode.masks or self._predict.mask is not None) and (
+                self._predict.safe_mask()[i]
+            ):
                 return []
         return self.check_action(action)
 
-    def _execute(self, action: Any) -> tuple[Any, Any, bool, bool, dict[str, Any], list[Label]]:
+    def _account(self, decision: Decision) -> None:
+        """Record a rejected proposal and count it (and its replacement or deadlock)."""
+        proposed = decision.proposed
+        if decision.handed_back:
+            self.rejections_in_row += 1
+        self.supervisor.record_rejection(
+            self._plain(proposed),
+            self.action_name(proposed),
+            decision.violations,
+            decision.executed if decision.replaced else None,
+        )
+        self._totals["rejections"] += 1
+        if decision.deadlock:
+            self._totals["deadlocks"] += 1
+        if decision.replaced:
+            self._totals["replacements"] += 1
+
+    def _halted_step(self, decision: Decision) -> StepReturn:
+        """A step that executes nothing: a ``feedback`` rejection, or a deadlock that ends
+        the episode (or raises :class:`ShieldDeadlockError`)."""
+        deadlock = decision.deadlock
+        if deadlock and self.on_deadlock == "raise":
+            raise ShieldDeadlockError(f"no safe action is available.\n{decision.feedback}")
+        info = copy.deepcopy(self._last_info)
+        info["executable"] = False
+        info["reason"] = (
+            "deadlock: no safe action is available" if deadlock
+            else "rejected by the safety shield"
+        )
+        self._decorate(info, [], decision, None, deadlock=deadlock,
+                       totals=self._totals if deadlock else None)
+        terminated = deadlock and self.on_deadlock == "terminate"
+        truncated = deadlock and not terminated
+        return copy.deepcopy(self._last_obs), 0.0, terminated, truncated, info
+
+    def _execute(self, action: Any) -> tuple[Any, Any, bool, bool, Info, list[Label]]:
         self._step_violations = []
         self._committed = 0
         if self._motion:
             self._executing = action
-            self._base.obstacles = self._obstacles_for(action)
+            self._base.obstacles = self._predict.obstacles_for(action)
             try:
                 obs, reward, terminated, truncated, info = self.env.step(action)
             finally:
@@ -689,7 +469,7 @@ class ShieldWrapper(
                 viols = commit(label)
                 if viols:
                     self._record(viols, action)
-            self._last_label = labels[-1]
+            self._predict.last_label = labels[-1]
         return obs, reward, terminated, truncated, info, labels
 
     def _record(self, viols: list[Violation], action: Any) -> None:
@@ -697,19 +477,17 @@ class ShieldWrapper(
         for v in viols:
             self._step_violations.append(replace(v, action=plain, action_name=name))
 
-    def _commit(self, label: Label, action: Any) -> None:
-        viols = self.supervisor.commit(label)
-        if viols:
-            self._record(viols, action)
-        self._last_label = label
-
     def _on_label(self, label: Any) -> None:
         """``label_callback`` of multi-step envs: commit each motion-step label as emitted."""
         if self._executing is None:
             return
-        self._commit(as_label(label), self._executing)
+        lab = as_label(label)
+        viols = self.supervisor.commit(lab)
+        if viols:
+            self._record(viols, self._executing)
+        self._predict.last_label = lab
         self._committed += 1
-        self._unwrapped.obstacles = self._obstacles_for(self._executing)
+        self._base.obstacles = self._predict.obstacles_for(self._executing)
 
     def _observe(self, obs: Any) -> Any:
         if not self.inject_obstacles:
@@ -722,79 +500,30 @@ class ShieldWrapper(
 
     def _decorate(
         self,
-        info: dict[str, Any],
-        proposed: Any,
-        executed: Any,
+        info: Info,
         labels: list[Label],
-        violations: list[Violation],
-        rejected_viols: list[Violation],
+        decision: Decision | None,
+        executed: Any,
         *,
-        rejected: bool,
-        replaced: bool,
-        deadlock: bool,
-        feedback: str,
         cost: float = 0.0,
+        done: bool = False,
+        **shield: Any,
     ) -> None:
+        """The info keys of a step or a reset, ``info["shield"]`` built by
+        :func:`~safe_llm_gym.shield.info.shield_info` (``shield`` holds its keyword
+        arguments); ``done``: the executed step ended the episode (the mask is all ones)."""
         info["labels"] = labels
         info["label"] = labels[-1] if labels else frozenset()
         info["cost"] = cost
-        if self.mode == "mask":
-            info["action_mask"] = self.action_masks()
-        info["shield"] = {
-            "mode": self.mode,
-            "proposed_action": None if proposed is None else self._plain(proposed),
-            "executed_action": None if executed is None else self._plain(executed),
-            "rejected": rejected,
-            "replaced": replaced,
-            "deadlock": deadlock,
-            "violations": [v.to_dict() for v in rejected_viols + violations]
-            if rejected_viols or violations
-            else [],
-            "feedback": feedback,
-            "obstacles": list(self._obstacles_now()[1]) if self._obstacle_aps else [],
-            "verdicts": self.supervisor.verdict_names(),
-        }
-
-    def _rejected_step(
-        self, proposed: Any, viols: list[Violation], feedback: str
-    ) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        info = copy.deepcopy(self._last_info)
-        info["executable"] = False
-        info["reason"] = "rejected by the safety shield"
-        self._decorate(
-            info,
-            proposed,
-            None,
-            [],
-            [],
-            viols,
-            rejected=True,
-            replaced=False,
-            deadlock=False,
-            feedback=feedback,
+        if self._mode.masks:
+            info["action_mask"] = np.ones(self._n, dtype=np.int8) if done else self.action_masks()
+        proposed = decision.proposed if decision is not None else executed
+        info["shield"] = shield_info(
+            self.mode,
+            None if proposed is None else self._plain(proposed),
+            None if executed is None else self._plain(executed),
+            decision,
+            obstacles=list(self._predict.obstacles_now()[1]) if self._obstacle_aps else [],
+            verdicts=self.supervisor.verdict_names(),
+            **shield,
         )
-        return copy.deepcopy(self._last_obs), 0.0, False, False, info
-
-    def _deadlock_step(
-        self, proposed: Any, viols: list[Violation], feedback: str
-    ) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        if self.on_deadlock == "raise":
-            raise ShieldDeadlockError(f"no safe action is available.\n{feedback}")
-        info = copy.deepcopy(self._last_info)
-        info["executable"] = False
-        info["reason"] = "deadlock: no safe action is available"
-        self._decorate(
-            info,
-            proposed,
-            None,
-            [],
-            [],
-            viols,
-            rejected=True,
-            replaced=False,
-            deadlock=True,
-            feedback=feedback,
-        )
-        terminated = self.on_deadlock == "terminate"
-        info["shield"]["episode"] = dict(self._totals)
-        return copy.deepcopy(self._last_obs), 0.0, terminated, not terminated, info
