@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Sequence
-from dataclasses import replace
 from typing import Any, Generic, TypeVar
 
 import gymnasium as gym
@@ -48,6 +47,7 @@ from gymnasium import spaces
 
 from safe_llm_gym.shield.actions import discrete_index
 from safe_llm_gym.shield.constraints import ConstraintsLike
+from safe_llm_gym.shield.execution import Executor
 from safe_llm_gym.shield.fallback import Fallback, RankedOrRandomFallback
 from safe_llm_gym.shield.info import shield_info, zero_totals
 from safe_llm_gym.shield.modes import (
@@ -59,11 +59,11 @@ from safe_llm_gym.shield.modes import (
 )
 from safe_llm_gym.shield.preview import Predictor
 from safe_llm_gym.shield.protocol import (
+    EnvContract,
     Info,
     Label,
     ResetReturn,
     StepReturn,
-    as_label,
     check_shieldable,
     labels_of,
 )
@@ -80,6 +80,19 @@ def _with_obstacles(inner: spaces.Space[Any], k: int) -> spaces.Dict:
     if isinstance(inner, spaces.Dict):
         return spaces.Dict({**inner.spaces, "obstacles": spaces.MultiBinary(k)})
     return spaces.Dict({"observation": inner, "obstacles": spaces.MultiBinary(k)})
+
+
+def _supervisor(
+    constraints: ConstraintsLike, contract: EnvContract, check_satisfiable: bool
+) -> Supervisor:
+    """The rules' supervisor over the env's vocabulary; the obstacle APs are the env's and
+    those the rule set names as obstacles (where they are in the vocabulary)."""
+    props, obst = contract.propositions, contract.obstacle_propositions
+    supervisor = Supervisor(constraints, props, obst, check_satisfiable=check_satisfiable)
+    extra = [p for p in supervisor.constraints.obstacles if p in props and p not in obst]
+    if extra:
+        supervisor.obstacle_propositions = obst + tuple(extra)
+    return supervisor
 
 
 class ShieldWrapper(
@@ -192,16 +205,7 @@ class ShieldWrapper(
         self.on_deadlock = on_deadlock
         self.max_rejections = max_rejections
         self.fallback: Fallback = fallback if fallback is not None else RankedOrRandomFallback()
-        self.supervisor = Supervisor(
-            constraints,
-            contract.propositions,
-            contract.obstacle_propositions,
-            check_satisfiable=check_satisfiable,
-        )
-        props, obst = contract.propositions, contract.obstacle_propositions
-        extra = [p for p in self.supervisor.constraints.obstacles if p in props and p not in obst]
-        if extra:
-            self.supervisor.obstacle_propositions = obst + tuple(extra)
+        self.supervisor = _supervisor(constraints, contract, check_satisfiable)
         self._obstacle_aps = self.supervisor.obstacle_propositions
         self._predict = Predictor(
             env,
@@ -225,12 +229,8 @@ class ShieldWrapper(
         """Proposals rejected in a row (``feedback`` mode hands back ``max_rejections``)."""
         self._deadlocked = False
         self._ended = False
-        self._executing: Any = None
-        self._committed = 0
-        self._step_violations: list[Violation] = []
         self._totals = zero_totals()
-        if self._motion:
-            self._base.label_callback = self._on_label
+        self._run = Executor(env, self.supervisor, self._predict, self._describe)
 
     @property
     def find_obstacle(self) -> bool:
@@ -357,8 +357,8 @@ class ShieldWrapper(
                 return self._halted_step(decision)
             executed, deadlock = decision.executed, decision.deadlock
         self.rejections_in_row = 0
-        obs, reward, terminated, truncated, info, labels = self._execute(executed)
-        violations = self._step_violations
+        obs, reward, terminated, truncated, info, labels = self._run.execute(executed)
+        violations = self._run.violations
         totals = self._totals
         totals["steps"] += 1
         cost = 0.0
@@ -390,6 +390,9 @@ class ShieldWrapper(
         if self._discrete:
             return int(action)
         return action
+
+    def _describe(self, action: Any) -> tuple[Any, str]:
+        return self._plain(action), self.action_name(action)
 
     def _known_safe(self, action: Any) -> bool:
         """The current mask (where computed) already shows ``action`` safe."""
@@ -449,45 +452,6 @@ class ShieldWrapper(
         terminated = deadlock and self.on_deadlock == "terminate"
         truncated = deadlock and not terminated
         return copy.deepcopy(self._last_obs), 0.0, terminated, truncated, info
-
-    def _execute(self, action: Any) -> tuple[Any, Any, bool, bool, Info, list[Label]]:
-        self._step_violations = []
-        self._committed = 0
-        if self._motion:
-            self._executing = action
-            self._base.obstacles = self._predict.obstacles_for(action)
-            try:
-                obs, reward, terminated, truncated, info = self.env.step(action)
-            finally:
-                self._executing = None
-        else:
-            obs, reward, terminated, truncated, info = self.env.step(action)
-        labels = labels_of(info)
-        if labels:
-            commit = self.supervisor.commit
-            for label in labels[self._committed :] if self._committed else labels:
-                viols = commit(label)
-                if viols:
-                    self._record(viols, action)
-            self._predict.last_label = labels[-1]
-        return obs, reward, terminated, truncated, info, labels
-
-    def _record(self, viols: list[Violation], action: Any) -> None:
-        name, plain = self.action_name(action), self._plain(action)
-        for v in viols:
-            self._step_violations.append(replace(v, action=plain, action_name=name))
-
-    def _on_label(self, label: Any) -> None:
-        """``label_callback`` of multi-step envs: commit each motion-step label as emitted."""
-        if self._executing is None:
-            return
-        lab = as_label(label)
-        viols = self.supervisor.commit(lab)
-        if viols:
-            self._record(viols, self._executing)
-        self._predict.last_label = lab
-        self._committed += 1
-        self._base.obstacles = self._predict.obstacles_for(self._executing)
 
     def _observe(self, obs: Any) -> Any:
         if not self.inject_obstacles:
