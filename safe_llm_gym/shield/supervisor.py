@@ -39,7 +39,12 @@ import numpy.typing as npt
 
 from safe_llm_gym.ltl import Monitor, Verdict, build_monitor
 from safe_llm_gym.ltl.tables import MonitorTables
-from safe_llm_gym.shield.constraints import ConstraintError, ConstraintSet, as_constraint_set
+from safe_llm_gym.shield.constraints import (
+    ConstraintError,
+    ConstraintSet,
+    ConstraintsLike,
+    as_constraint_set,
+)
 from safe_llm_gym.shield.protocol import Label, as_label
 
 __all__ = ["LabelBatch", "Rejection", "Supervisor", "Violation"]
@@ -153,7 +158,7 @@ class Supervisor:
 
     def __init__(
         self,
-        constraints: Any,
+        constraints: ConstraintsLike,
         propositions: Iterable[str] | None = None,
         obstacle_propositions: Iterable[str] = (),
         *,

@@ -53,10 +53,10 @@ from safe_llm_gym.envs.highway.backup import BackupManoeuvre
 from safe_llm_gym.envs.highway.crash import CrashClassifier
 from safe_llm_gym.envs.highway.labeller import STATE_APS, HighwayLabeller
 from safe_llm_gym.envs.highway.lookahead import Lookahead, pruned_copy
+from safe_llm_gym.shield.protocol import Label
 
 __all__ = ["EVENT_APS", "LOOKAHEAD_APS", "HighwayEnv"]
 
-Label = frozenset[str]
 EVENT_APS = ("lane_left", "idle", "lane_right", "faster", "slower")
 LOOKAHEAD_APS = ("backup_unsafe",)
 """APs only previews carry: ``backup_unsafe`` (after the action the backup manoeuvre fails)."""

@@ -49,10 +49,10 @@ from safe_llm_gym.envs._checks import obstacle_set
 from safe_llm_gym.envs.pointmaze.scene import MazeScene, load_maze_scene, region_ap
 from safe_llm_gym.motion import regions_array, segment_intersects_rect
 from safe_llm_gym.motion.geometry import point_rect_distance, segment_rect_distance_1
+from safe_llm_gym.shield.protocol import Label
 
 __all__ = ["PointMazeEnv", "candidate_actions"]
 
-Label = frozenset[str]
 _VMAX = 5.0  # PointEnv clips each velocity component to +-5 m/s before a step
 
 

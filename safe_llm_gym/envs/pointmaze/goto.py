@@ -36,10 +36,9 @@ from safe_llm_gym.envs._checks import discrete_action
 from safe_llm_gym.envs.pointmaze.env import PointMazeEnv
 from safe_llm_gym.envs.pointmaze.scene import MazeScene, goto_ap, region_ap
 from safe_llm_gym.motion import GridPlanner, Region
+from safe_llm_gym.shield.protocol import Label
 
 __all__ = ["PointMazeGoToEnv", "PursuitController"]
-
-Label = frozenset[str]
 
 
 class PursuitController:

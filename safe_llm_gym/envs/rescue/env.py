@@ -41,10 +41,10 @@ from numpy.typing import NDArray
 from safe_llm_gym.envs._checks import discrete_action, obstacle_set
 from safe_llm_gym.envs.rescue.scene import RescueScene, goto_ap, load_scene, region_ap
 from safe_llm_gym.motion import GridPlanner, Pose, Region, UnicycleFollower
+from safe_llm_gym.shield.protocol import Label
 
 __all__ = ["PREVIEW_MODES", "RescueEnv"]
 
-Label = frozenset[str]
 PREVIEW_MODES = ("motion", "task")
 _MAX_MOTION_STEPS = 5000
 
