@@ -13,7 +13,7 @@ Contents:
   :func:`labels_of` -- the env contract (:mod:`~safe_llm_gym.shield.protocol`).
 * :class:`LabellingWrapper` -- AP labels for any env (then shielded via deep-copy preview).
 * :class:`RankedAction`, :class:`RankedOrRandomFallback`, :class:`FirstSafeFallback`,
-  :class:`Fallback` -- how ``replace`` picks a safe action.
+  :class:`SeededFallback`, :class:`Fallback` -- how ``replace`` picks a safe action.
 
 Example:
     >>> sup = Supervisor([("no_lava", "G !in_lava", "Never enter lava.")])
@@ -33,6 +33,7 @@ from safe_llm_gym.shield.fallback import (
     FirstSafeFallback,
     RankedAction,
     RankedOrRandomFallback,
+    SeededFallback,
 )
 from safe_llm_gym.shield.labelling import Labeller, LabellingWrapper
 from safe_llm_gym.shield.modes import DEADLOCK_POLICIES, MODES, ShieldDeadlockError
@@ -67,6 +68,7 @@ __all__ = [
     "RankedAction",
     "RankedOrRandomFallback",
     "Rejection",
+    "SeededFallback",
     "ShieldContractError",
     "ShieldDeadlockError",
     "ShieldWrapper",

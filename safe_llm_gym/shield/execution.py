@@ -17,8 +17,8 @@ Example:
     >>> env = ToyWorld(motion="jump")
     >>> _ = env.reset(seed=0)
     >>> rules = Supervisor([("no_tool", "G !in_tool")], env.propositions)
-    >>> run = Executor(env, rules, Predictor(env, check_shieldable(env), rules,
-    ...                                      find_obstacle=True), lambda a: (a, str(a)))
+    >>> predictor = Predictor(env, check_shieldable(env), rules, find_obstacle=True)
+    >>> run = Executor(predictor, lambda a: (a, str(a)))
     >>> labels = run.execute(env.action_names.index("go_to_tool"))[-1]
     >>> [v.rule for v in run.violations], "in_tool" in labels[-1]
     (['no_tool'], True)
@@ -30,11 +30,9 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
-import gymnasium as gym
-
 from safe_llm_gym.shield.preview import Predictor
 from safe_llm_gym.shield.protocol import Info, Label, as_label, labels_of
-from safe_llm_gym.shield.supervisor import Supervisor, Violation
+from safe_llm_gym.shield.supervisor import Violation
 
 __all__ = ["Executor"]
 
@@ -42,23 +40,15 @@ __all__ = ["Executor"]
 class Executor:
     """Runs actions in the env and commits the labels they emit (see the module docstring).
 
-    :param env: the env the shield wraps.
-    :param supervisor: the monitors to commit to.
-    :param predictor: the shield's predictor (told the last label; gives the obstacles).
+    :param predictor: the shield's predictor: its env is stepped, its supervisor committed
+        to; it is told the last label and gives the obstacles.
     :param describe: ``action -> (plain action, its name)``, recorded in the violations.
     """
 
-    def __init__(
-        self,
-        env: gym.Env[Any, Any],
-        supervisor: Supervisor,
-        predictor: Predictor,
-        describe: Callable[[Any], tuple[Any, str]],
-    ) -> None:
-        base: Any = env.unwrapped
-        self.env = env
-        self.base: Any = base
-        self.supervisor = supervisor
+    def __init__(self, predictor: Predictor, describe: Callable[[Any], tuple[Any, str]]) -> None:
+        self.env = predictor.env
+        self.base: Any = predictor.base
+        self.supervisor = predictor.supervisor
         self.predictor = predictor
         self.describe = describe
         self.motion = predictor.motion
@@ -67,7 +57,7 @@ class Executor:
         self._executing: Any = None
         self._committed = 0
         if self.motion:
-            base.label_callback = self.on_label
+            self.base.label_callback = self.on_label
 
     def execute(self, action: Any) -> tuple[Any, Any, bool, bool, Info, list[Label]]:
         """Step the env with ``action``, commit its labels: the step's five values and the

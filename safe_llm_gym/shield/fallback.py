@@ -8,6 +8,8 @@ Contents:
 * :class:`RankedOrRandomFallback` -- the default: the safe action the policy ranked next, else
   a seeded uniformly random safe action (for non-discrete spaces: rejection sampling).
 * :class:`FirstSafeFallback` -- the lowest-index safe action (deterministic).
+* :class:`SeededFallback` -- the base of fallbacks that draw candidates from a seeded
+  generator (``seed``, ``n_samples``, ``rng``).
 
 Example:
     >>> import numpy as np
@@ -22,12 +24,18 @@ Example:
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Fallback", "FirstSafeFallback", "RankedAction", "RankedOrRandomFallback"]
+__all__ = [
+    "Fallback",
+    "FirstSafeFallback",
+    "RankedAction",
+    "RankedOrRandomFallback",
+    "SeededFallback",
+]
 
 
 @runtime_checkable
@@ -79,22 +87,41 @@ class RankedAction(int):
         return f"RankedAction({int(self)}, ranking={list(self.ranking)})"
 
 
-class RankedOrRandomFallback:
-    """Default fallback: next-ranked safe action, else a seeded random safe action.
+class SeededFallback:
+    """Base of the fallbacks that try candidates drawn from their own seeded generator.
 
-    :param seed: seed of the fallback's own generator (re-seeded by ``reset(seed=)``).
-    :param n_samples: for non-discrete spaces, how many samples to try before giving up.
+    :param seed: seed of the generator (re-seeded by the shield's ``reset(seed=)``).
+    :param n_samples: how many candidates to try before giving up (at least
+        :attr:`min_samples`).
+    :raises ValueError: ``n_samples`` is not an int >= :attr:`min_samples`.
+
+    Example:
+        >>> SeededFallback(seed=1, n_samples=8).n_samples
+        8
     """
 
+    min_samples: ClassVar[int] = 1
+    """The fewest candidates a subclass can work with."""
+
     def __init__(self, seed: int | None = None, n_samples: int = 64) -> None:
-        if not isinstance(n_samples, int) or n_samples < 1:
-            raise ValueError(f"n_samples must be a positive int, got {n_samples!r}")
+        if not isinstance(n_samples, int) or n_samples < self.min_samples:
+            raise ValueError(
+                f"n_samples must be an int >= {self.min_samples}, got {n_samples!r}"
+            )
         self.n_samples = n_samples
         self.rng = np.random.default_rng(seed)
 
     def seed(self, seed: int | None) -> None:
         """Re-seed the generator."""
         self.rng = np.random.default_rng(seed)
+
+
+class RankedOrRandomFallback(SeededFallback):
+    """Default fallback: next-ranked safe action, else a seeded random safe action.
+
+    :param seed: seed of the fallback's own generator (re-seeded by ``reset(seed=)``).
+    :param n_samples: for non-discrete spaces, how many samples to try before giving up.
+    """
 
     def __call__(self, proposed: Any, safe: npt.NDArray[np.bool_] | None, shield: Any) -> Any:
         if safe is not None:

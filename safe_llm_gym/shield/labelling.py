@@ -58,6 +58,8 @@ class LabellingWrapper(gym.Wrapper[Any, Any, Any, Any], gym.utils.RecordConstruc
         labeller: Labeller,
         obstacle_propositions: Sequence[str] = (),
     ) -> None:
+        # Gymnasium's RecordConstructorArgs pattern (every argument by name): a deliberate
+        # repeat of the other wrappers' and envs' lists
         gym.utils.RecordConstructorArgs.__init__(
             self,
             propositions=propositions,

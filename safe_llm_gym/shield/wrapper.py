@@ -230,7 +230,7 @@ class ShieldWrapper(
         self._deadlocked = False
         self._ended = False
         self._totals = zero_totals()
-        self._run = Executor(env, self.supervisor, self._predict, self._describe)
+        self._run = Executor(self._predict, self._describe)
 
     @property
     def find_obstacle(self) -> bool:
