@@ -217,7 +217,6 @@ class ShieldWrapper(
         self._names: Sequence[str] | None = contract.action_names
         base: Any = env.unwrapped
         self._base: Any = base
-        self._motion = contract.motion
         self.inject_obstacles = bool(inject_obstacles)
         if self.inject_obstacles:
             self.observation_space = _with_obstacles(
