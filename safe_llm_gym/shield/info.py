@@ -52,7 +52,6 @@ def shield_info(
     proposed: Any,
     executed: Any,
     decision: Decision | None,
-    *,
     obstacles: list[str],
     verdicts: dict[str, str],
     deadlock: bool = False,

@@ -346,8 +346,15 @@ class ShieldWrapper(
 
     def _step(self, action: ActType) -> StepReturn:
         decision = None
-        if self._mode.vets and not self._known_safe(action):
-            decision = self._mode.vet(self, action)
+        mode = self._mode
+        mask = self._predict.mask
+        if mode.vets and not (  # the current mask shows it safe: nothing to vet
+            mask is not None
+            and type(action) is not bool
+            and 0 <= (i := int(action) - self._start) < self._n  # type: ignore[call-overload]
+            and mask[i]
+        ):
+            decision = mode.vet(self, action)
         executed: Any = action
         deadlock = False
         if decision is not None:
@@ -366,9 +373,10 @@ class ShieldWrapper(
             totals["cost"] += 1.0
             totals["violations"] += len(violations)
         done = terminated or truncated
-        if not self._mode.masks or done:
-            self._predict.invalidate()
-        elif not self._predict.update_mask():
+        predict = self._predict
+        if not mode.masks or done:
+            predict.mask = None
+        elif not predict.update_mask():
             deadlock = True
             totals["deadlocks"] += 1
             if self.on_deadlock == "raise":
@@ -379,9 +387,8 @@ class ShieldWrapper(
             obs = self._observe(obs)
         self._last_obs, self._last_info = obs, info
         ended = terminated or truncated
-        self._decorate(info, labels, decision, executed, cost=cost, done=done,
-                       deadlock=deadlock, violations=violations, extra=info.get("shield_extra"),
-                       totals=totals if ended else None)
+        self._decorate(info, labels, decision, executed, cost, done, deadlock, violations,
+                       info.get("shield_extra"), totals if ended else None)
         return obs, float(reward), bool(terminated), bool(truncated), info
 
     # -- internals --------------------------------------------------------------------------
@@ -392,16 +399,6 @@ class ShieldWrapper(
 
     def _describe(self, action: Any) -> tuple[Any, str]:
         return self._plain(action), self.action_name(action)
-
-    def _known_safe(self, action: Any) -> bool:
-        """The current mask (where computed) already shows ``action`` safe."""
-        mask = self._predict.mask
-        return (
-            mask is not None
-            and type(action) is not bool
-            and 0 <= (i := int(action) - self._start) < self._n
-            and bool(mask[i])
-        )
 
     def _violations_of(self, action: Any) -> list[Violation]:
         """CheckSafety on a proposal (through the mask where there is one)."""
@@ -467,26 +464,33 @@ class ShieldWrapper(
         labels: list[Label],
         decision: Decision | None,
         executed: Any,
-        *,
         cost: float = 0.0,
         done: bool = False,
-        **shield: Any,
+        deadlock: bool = False,
+        violations: Sequence[Violation] = (),
+        extra: dict[str, Any] | None = None,
+        totals: dict[str, float] | None = None,
     ) -> None:
-        """The info keys of a step or a reset, ``info["shield"]`` built by
-        :func:`~safe_llm_gym.shield.info.shield_info` (``shield`` holds its keyword
-        arguments); ``done``: the executed step ended the episode (the mask is all ones)."""
+        """The info keys of a step or a reset; ``info["shield"]`` is built by
+        :func:`~safe_llm_gym.shield.info.shield_info` (the other keywords are its own);
+        ``done``: the executed step ended the episode (the mask is then all ones). The hot
+        path passes everything by position (keyword calls cost more, per step)."""
         info["labels"] = labels
         info["label"] = labels[-1] if labels else frozenset()
         info["cost"] = cost
         if self._mode.masks:
             info["action_mask"] = np.ones(self._n, dtype=np.int8) if done else self.action_masks()
         proposed = decision.proposed if decision is not None else executed
+        discrete = self._discrete
         info["shield"] = shield_info(
             self.mode,
-            None if proposed is None else self._plain(proposed),
-            None if executed is None else self._plain(executed),
+            proposed if proposed is None or not discrete else int(proposed),
+            executed if executed is None or not discrete else int(executed),
             decision,
-            obstacles=list(self._predict.obstacles_now()[1]) if self._obstacle_aps else [],
-            verdicts=self.supervisor.verdict_names(),
-            **shield,
+            list(self._predict.obstacles_now()[1]) if self._obstacle_aps else [],
+            self.supervisor.verdict_names(),
+            deadlock,
+            violations,
+            extra,
+            totals,
         )
