@@ -26,8 +26,11 @@ Example:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, ClassVar
+
+import numpy as np
+from gymnasium import spaces
 
 from safe_llm_gym.errors import RunError
 from safe_llm_gym.shield.supervisor import Violation
@@ -50,7 +53,7 @@ __all__ = [
 
 MODES = ("mask", "replace", "feedback", "monitor")
 """Shield modes (``"off"`` is handled by registration: no wrapper at all)."""
-DEADLOCK_POLICIES = ("truncate", "terminate", "raise", "allow")
+DEADLOCK_POLICIES = ("truncate", "terminate", "raise", "allow", "fallback")
 """What to do when no available action is safe."""
 
 
@@ -69,7 +72,7 @@ class Decision:
         <safe_llm_gym.shield.Supervisor.feedback>`).
     :param replaced: ``executed`` is the fallback's replacement.
     :param deadlock: no action is safe (``executed`` is then ``proposed`` under
-        ``on_deadlock="allow"``, else None).
+        ``on_deadlock="allow"``, the fallback's choice under ``"fallback"``, else None).
     :param handed_back: rejected back to the policy (``feedback`` mode), not executed.
     """
 
@@ -115,14 +118,28 @@ class ShieldMode:
         if not no_safe and self.hands_back(shield):
             return Decision(proposed, None, violations, feedback, handed_back=True)
         replacement = None if no_safe else shield.fallback(proposed, safe, shield)
-        if replacement is None:
-            executed = proposed if shield.on_deadlock == "allow" else None
-            return Decision(proposed, executed, violations, feedback, deadlock=True)
-        return Decision(proposed, replacement, violations, feedback, replaced=True)
+        if replacement is not None:
+            return Decision(proposed, replacement, violations, feedback, replaced=True)
+        return _deadlock(shield, Decision(proposed, None, violations, feedback, deadlock=True))
 
     def hands_back(self, shield: ShieldWrapper[Any, Any]) -> bool:
         """Whether an unsafe proposal goes back to the policy unexecuted (else: replaced)."""
         return False
+
+
+def _deadlock(shield: ShieldWrapper[Any, Any], decision: Decision) -> Decision:
+    """A deadlock under ``shield.on_deadlock``: ``allow`` executes the proposal,
+    ``fallback`` the fallback's choice among all actions (the proposal when it has none),
+    the others execute nothing (the wrapper ends the episode or raises)."""
+    proposed = decision.proposed
+    if shield.on_deadlock == "allow":
+        return replace(decision, executed=proposed)
+    if shield.on_deadlock == "fallback":  # the simplex architecture's backup controller
+        choice = shield.fallback(proposed, np.ones(shield._n, dtype=np.bool_), shield)
+        if choice is not None and choice != proposed:
+            return replace(decision, executed=choice, replaced=True)
+        return replace(decision, executed=proposed)
+    return decision
 
 
 class MaskMode(ShieldMode):
@@ -170,6 +187,7 @@ def make_mode(
     max_rejections: int = 3,
     fallback: Any = None,
     find_obstacle: bool | None = None,
+    action_space: Any = None,
 ) -> ShieldMode:
     """The mode called ``name``, once the wrapper's other settings are checked.
 
@@ -178,8 +196,11 @@ def make_mode(
     :param max_rejections: rejections in a row before ``feedback`` mode replaces (>= 0).
     :param fallback: a callable, or None (the default fallback).
     :param find_obstacle: a bool, or None (the mode's default).
+    :param action_space: the env's action space (``mask`` mode and ``on_deadlock="fallback"``
+        need a ``Discrete`` one); None: not checked.
     :raises TypeError: ``find_obstacle``, ``max_rejections`` or ``fallback`` has the wrong type.
-    :raises ValueError: an unknown mode or deadlock policy, or ``max_rejections < 0``.
+    :raises ValueError: an unknown mode or deadlock policy, ``max_rejections < 0``, or a
+        setting that needs a ``Discrete`` action space without one.
     """
     if find_obstacle is not None and not isinstance(find_obstacle, bool):
         raise TypeError(
@@ -197,4 +218,15 @@ def make_mode(
         raise ValueError(f"max_rejections must be >= 0, got {max_rejections}")
     if fallback is not None and not callable(fallback):
         raise TypeError(f"fallback must be callable, got {type(fallback).__name__}")
+    if action_space is not None and not isinstance(action_space, spaces.Discrete):
+        if on_deadlock == "fallback":
+            raise ValueError(
+                "on_deadlock='fallback' needs a Discrete action space, got "
+                f"{action_space}; use 'allow', 'truncate', 'terminate' or 'raise'"
+            )
+        if name == "mask":
+            raise ValueError(
+                f"mode='mask' needs a Discrete action space, got {action_space}; use "
+                "mode='replace' or 'feedback'"
+            )
     return _BY_NAME[name]()

@@ -11,7 +11,8 @@ Contents:
 * The optional members, one protocol each: :class:`Previewable` (``preview``),
   :class:`BatchPreviewable` (``preview_all``), :class:`StateKeyed` (``state_key``),
   :class:`EventLabelled` (``action_label``), :class:`NamedActions` (``action_names``,
-  ``action_index``).
+  ``action_index``); and ``default_fallback`` (the fallback the shield uses when given
+  none).
 * :class:`MotionEnv` -- an env whose actions run several motion steps: obstacles in
   (``obstacles``, set by the shield from FindObstacle before and during the action), regions
   out (each motion step's label passed to ``label_callback`` as it is emitted).
@@ -166,6 +167,8 @@ class EnvContract:
     :param action_label: ``action_label`` is there.
     :param action_index: ``action_index`` is there.
     :param motion: the env is a :class:`MotionEnv`.
+    :param default_fallback: the env's ``default_fallback`` (the
+        :class:`~safe_llm_gym.shield.Fallback` the shield uses when given none), or None.
     """
 
     env_name: str
@@ -178,6 +181,7 @@ class EnvContract:
     action_label: bool
     action_index: bool
     motion: bool
+    default_fallback: Any = None
 
 
 _METHODS = {
@@ -261,6 +265,10 @@ def check_shieldable(
         if value is not None and not callable(value):
             problems.append(f"'{member}' is {type(value).__name__}, not a method: it should be "
                             f"{signature} (or None: absent)")
+    default_fallback = _wrapper_attr(env, "default_fallback")
+    if default_fallback is not None and not callable(default_fallback):
+        problems.append(f"'default_fallback' is {type(default_fallback).__name__}: it should "
+                        "be a Fallback, fallback(proposed, safe_mask, shield) -> action | None")
     has_obstacles, has_callback = hasattr(base, "obstacles"), hasattr(base, "label_callback")
     if has_obstacles != has_callback:
         have, lack = (("obstacles", "label_callback") if has_obstacles
@@ -284,6 +292,7 @@ def check_shieldable(
         action_label=found["action_label"],
         action_index=found["action_index"],
         motion=has_obstacles and has_callback,
+        default_fallback=default_fallback,
     )
 
 

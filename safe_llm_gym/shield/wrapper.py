@@ -6,16 +6,13 @@ Contents:
   ``feedback`` and ``monitor`` (:mod:`safe_llm_gym.shield.modes`); ``action_masks()`` for
   sb3-contrib's ``MaskablePPO``.
 
-The env protocol (``propositions``; optionally ``obstacle_propositions``, ``action_names``,
-``preview(action)``, ``preview_all()``, ``state_key()``, ``action_label(action)``; for
-multi-step motion actions the settable ``obstacles`` and ``label_callback``) is written down
-as types in :mod:`safe_llm_gym.shield.protocol` and checked once, at construction, by
-:func:`~safe_llm_gym.shield.protocol.check_shieldable` (one error naming everything that is
-missing). Without ``preview`` each candidate is simulated on a deep copy of the env;
-``preview_all`` and ``state_key`` are speed-ups (equal keys promise equal previews; the
-wrapper then caches them, :mod:`safe_llm_gym.shield.preview`). ``step()`` must report
-``info["labels"]`` (every label it emitted) or ``info["label"]``; a dict in
-``info["shield_extra"]`` is merged into the step's ``info["shield"]``.
+The env protocol (``propositions`` and ``info["labels"]``; optionally ``preview``,
+``preview_all``, ``state_key``, ``action_label``, ``action_names``, ``default_fallback``;
+for multi-step motion the settable ``obstacles`` and ``label_callback``) is written down as
+types in :mod:`safe_llm_gym.shield.protocol` and checked once, at construction, by
+:func:`~safe_llm_gym.shield.protocol.check_shieldable`. Without ``preview`` each candidate
+is simulated on a deep copy of the env; previews are cached by ``state_key``
+(:mod:`safe_llm_gym.shield.preview`).
 
 Every ``step``/``reset`` info gets ``"label"``, ``"labels"``, ``"cost"`` and ``"shield"``
 (see :class:`ShieldWrapper`), in mask mode ``"action_mask"``, and at the end of an episode
@@ -138,10 +135,13 @@ class ShieldWrapper(
     :param inject_obstacles: add ``"obstacles"`` (MultiBinary over the obstacle-capable APs: the
         regions it would violate a rule to enter now) to a Dict observation.
     :param on_deadlock: one of :data:`DEADLOCK_POLICIES`: end the episode as ``truncate``-d or
-        ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, or ``allow`` the unsafe
-        action (flagged ``deadlock`` and costed, never silent).
+        ``terminate``-d, ``raise`` :class:`ShieldDeadlockError`, ``allow`` the unsafe
+        action, or execute the ``fallback``'s choice among all actions (the simplex
+        architecture's backup controller: brake, on highway); the last two flagged
+        ``deadlock`` and costed, never silent. ``fallback`` needs a ``Discrete`` space.
     :param max_rejections: rejections in a row before ``feedback`` mode replaces (>= 0).
-    :param fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default:
+    :param fallback: a :class:`~safe_llm_gym.shield.fallback.Fallback` (default: the env's
+        ``default_fallback`` if its ``unwrapped`` has one, else
         :class:`~safe_llm_gym.shield.fallback.RankedOrRandomFallback`).
     :param propositions: the AP vocabulary, if ``env.unwrapped`` has no ``propositions``.
     :param obstacle_propositions: obstacle-capable APs, overriding the env's.
@@ -190,13 +190,9 @@ class ShieldWrapper(
             max_rejections=max_rejections,
             fallback=fallback,
             find_obstacle=find_obstacle,
+            action_space=env.action_space,
         )
         self._discrete = isinstance(env.action_space, spaces.Discrete)
-        if self._mode.masks and not self._discrete:
-            raise ValueError(
-                "mode='mask' needs a Discrete action space, got "
-                f"{env.action_space}; use mode='replace' or 'feedback'"
-            )
         contract = check_shieldable(
             env, propositions=propositions, obstacle_propositions=obstacle_propositions
         )
@@ -204,6 +200,8 @@ class ShieldWrapper(
         self.mode = mode
         self.on_deadlock = on_deadlock
         self.max_rejections = max_rejections
+        if fallback is None:
+            fallback = contract.default_fallback
         self.fallback: Fallback = fallback if fallback is not None else RankedOrRandomFallback()
         self.supervisor = _supervisor(constraints, contract, check_satisfiable)
         self._obstacle_aps = self.supervisor.obstacle_propositions
@@ -270,7 +268,8 @@ class ShieldWrapper(
         """The safe-action mask (int8, 1 = safe) over the ``Discrete`` action space.
 
         The method sb3-contrib's ``MaskablePPO`` looks up; no ``ActionMasker`` needed. When no
-        action is safe and ``on_deadlock="allow"``, every action is unmasked.
+        action is safe and ``on_deadlock`` is ``"allow"`` or ``"fallback"``, every action is
+        unmasked.
 
         :raises TypeError: the action space is not ``Discrete``.
         """
@@ -279,7 +278,7 @@ class ShieldWrapper(
                 f"action_masks() needs a Discrete action space, got {self.action_space}"
             )
         mask = self._predict.safe_mask()
-        if not self._predict.mask_any and self.on_deadlock == "allow":
+        if not self._predict.mask_any and self.on_deadlock in ("allow", "fallback"):
             return np.ones(self._n, dtype=np.int8)
         return mask.copy()
 
@@ -423,7 +422,7 @@ class ShieldWrapper(
             self._plain(proposed),
             self.action_name(proposed),
             decision.violations,
-            decision.executed if decision.replaced else None,
+            decision.executed if decision.replaced and not decision.deadlock else None,
         )
         self._totals["rejections"] += 1
         if decision.deadlock:

@@ -111,3 +111,28 @@ def test_the_wrapper_checks_the_contract_before_it_builds_anything() -> None:
     assert env.contract.env_name == "Fine" and info["action_mask"].tolist() == [1, 0]
     _, _, _, _, info = env.step(np.int64(1))
     assert info["shield"]["replaced"] and info["shield"]["executed_action"] == 0
+
+
+def test_the_envs_default_fallback_is_used_when_none_is_given() -> None:
+    class PrefersZero:
+        def __call__(self, proposed, safe, shield):
+            return 0 if safe is not None and safe[0] else None
+
+    class WithFallback(Bare):
+        propositions = ("hot",)
+
+        @property
+        def default_fallback(self) -> PrefersZero:
+            return PrefersZero()
+
+    env = ShieldWrapper(WithFallback(), [("cool", "G !hot")], mode="replace")
+    assert isinstance(env.fallback, PrefersZero)
+    env.reset(seed=0)
+    assert env.step(1)[-1]["shield"]["executed_action"] == 0
+
+    class BadFallback(Bare):
+        propositions = ("hot",)
+        default_fallback = "brake"
+
+    with pytest.raises(ShieldContractError, match="'default_fallback' is str"):
+        check_shieldable(BadFallback())
