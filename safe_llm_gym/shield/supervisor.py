@@ -73,11 +73,12 @@ def _as_labels(labels: Any) -> tuple[Label, ...]:
 class Violation:
     """A rule broken by a label.
 
-    Attributes:
-        rule: the rule's name. formula: its LTL text. description: its plain-English text.
-        action: the action whose label breaks it (None when only a label was checked).
-        action_name: the action's script text ("" if unknown).
-        label: the label at which the rule's verdict becomes ``VIOLATED``.
+    :ivar rule: the rule's name.
+    :ivar formula: its LTL text.
+    :ivar description: its plain-English text.
+    :ivar action: the action whose label breaks it (None when only a label was checked).
+    :ivar action_name: the action's script text ("" if unknown).
+    :ivar label: the label at which the rule's verdict becomes ``VIOLATED``.
     """
 
     rule: str
@@ -119,10 +120,9 @@ class Rejection:
 class LabelBatch:
     """Labels of ``n`` candidate actions encoded as monitor letters.
 
-    Attributes:
-        letters: int64 array ``(n, max_len, n_monitors)``; ``letters[a, k, m]`` is monitor
-            ``m``'s letter for the ``k``-th label of action ``a``.
-        valid: bool array ``(n, max_len)``; False pads actions with fewer labels.
+    :ivar letters: int64 array ``(n, max_len, n_monitors)``; ``letters[a, k, m]`` is monitor
+        ``m``'s letter for the ``k``-th label of action ``a``.
+    :ivar valid: bool array ``(n, max_len)``; False pads actions with fewer labels.
     """
 
     letters: npt.NDArray[np.int64]
@@ -150,10 +150,11 @@ class Supervisor:
     :param obstacle_propositions: the APs :meth:`find_obstacles` may report by default.
     :param check_satisfiable: run the satisfiability checks of validation.
 
-    Attributes:
-        constraints: the :class:`ConstraintSet`. monitors: one monitor per rule, same order.
-        history: :class:`Rejection` records since the last :meth:`reset`.
-        trace: the committed labels since the last :meth:`reset`.
+    :ivar constraints: the :class:`ConstraintSet`.
+    :ivar monitors: one monitor per rule, same order.
+    :ivar tables: the monitors' flat tables (:class:`~safe_llm_gym.ltl.tables.MonitorTables`).
+    :ivar history: :class:`Rejection` records since the last :meth:`reset`.
+    :ivar trace: the committed labels since the last :meth:`reset`.
     """
 
     def __init__(
