@@ -39,10 +39,9 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = REPO / "bench" / "shield.json"
 
-try:
-    import safe_llm_gym  # noqa: F401
-except ImportError:  # a checkout that is not installed
-    sys.path.insert(0, str(REPO))
+# this checkout's package first, installed or not (an editable install of another checkout,
+# e.g. a git worktree's main, would otherwise be measured instead)
+sys.path.insert(0, str(REPO))
 
 import gymnasium as gym  # noqa: E402
 
