@@ -42,10 +42,9 @@ from safe_llm_gym.envs._checks import DEFAULT_PREVIEW_MODE, PREVIEW_MODES
 from safe_llm_gym.envs.goto_region import GoToRegionEnv
 from safe_llm_gym.envs.rescue.scene import RescueScene, goto_ap, load_scene, region_ap
 from safe_llm_gym.motion import GridPlanner, Pose, UnicycleFollower
+from safe_llm_gym.shield.protocol import Label
 
 __all__ = ["PREVIEW_MODES", "RescueEnv"]
-
-Label = frozenset[str]
 
 _MAX_MOTION_STEPS = 5000
 
