@@ -45,12 +45,12 @@ Point = tuple[float, float]
 class Region:
     """A named, closed, axis-aligned rectangle ``[xmin, xmax] x [ymin, ymax]``.
 
-    Args:
-        name: the region's name (e.g. ``"Area1"``); used in labels and messages.
-        xmin, ymin, xmax, ymax: the corners; ``xmin < xmax`` and ``ymin < ymax``.
-
-    Raises:
-        ValueError: a coordinate is not finite or the rectangle is empty.
+    :param name: the region's name (e.g. ``"Area1"``); used in labels and messages.
+    :param xmin: the left edge; ``xmin < xmax``.
+    :param ymin: the bottom edge; ``ymin < ymax``.
+    :param xmax: the right edge.
+    :param ymax: the top edge.
+    :raises ValueError: a coordinate is not finite or the rectangle is empty.
 
     Example:
         >>> r = Region("tool", 1, 2, 3, 5)
@@ -124,8 +124,7 @@ class Region:
 def regions_array(regions: Iterable[Region]) -> NDArray[np.float64]:
     """Pack regions into a float array of shape ``(n, 4)``: ``xmin, ymin, xmax, ymax``.
 
-    Raises:
-        TypeError: an element is not a :class:`Region`.
+    :raises TypeError: an element is not a :class:`Region`.
     """
     rows = []
     for region in regions:
@@ -204,12 +203,10 @@ def segment_rect_distance(
     the minimum over the segment's end points against the rectangle and the rectangle's
     corners against the segment.
 
-    Args:
-        p, q: the segment's end points.
-        rects: shape ``(n, 4)`` as built by :func:`regions_array`.
-
-    Returns:
-        shape ``(n,)`` float array.
+    :param p: the segment's first end point.
+    :param q: its other end point.
+    :param rects: shape ``(n, 4)`` as built by :func:`regions_array`.
+    :returns: a float array of shape ``(n,)``.
     """
     n = rects.shape[0]
     if n == 0:

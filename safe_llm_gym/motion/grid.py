@@ -228,7 +228,7 @@ class GridPlanner:
         :param start: the robot's position ``(x, y)``.
         :param goal: the target position ``(x, y)``.
         :param avoid: regions the path must not touch (kept ``> avoid_margin`` away).
-        :return: ``[start, ..., goal]`` (exact end points), or ``None`` when the start or
+        :returns: ``[start, ..., goal]`` (exact end points), or ``None`` when the start or
             goal is not free or no connection exists.
         """
         s = _as_point(start, "start")
