@@ -9,6 +9,8 @@ Contents:
   that reaches the goal with no rule ever VIOLATED, or a proof (exhaustive search) that
   none exists; ``rule_blind=True`` ignores the rules.
 * :class:`SearchResult` -- the plan, its script text, labels, and search statistics.
+* :func:`monitors_of` -- the rules' monitors (from formulas, constraints or a ``shields``
+  reference); the search itself is :mod:`safe_llm_gym.agents.product_search`.
 * :class:`SearchPlanner` -- the Policy (``reset(task, info)`` / ``act(obs, info)``): plans at
   reset from the env's current state and plays the plan, then returns
   :data:`~safe_llm_gym.agents.policy.STOP`.
@@ -39,10 +41,9 @@ Example:
 
 from __future__ import annotations
 
-import heapq
-import itertools
 import math
 import time
+import warnings
 from collections import deque
 from collections.abc import Callable, Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -50,15 +51,16 @@ from typing import Any, Protocol, runtime_checkable
 
 import gymnasium as gym
 
-from safe_llm_gym.ltl import Formula, Monitor, Verdict, build_monitor
+from safe_llm_gym.agents.product_search import Expander, RuleMonitors, Steps, astar, bfs
+from safe_llm_gym.ltl import Formula, Monitor, build_monitor
 
 __all__ = [
     "SearchPlanner",
     "SearchResult",
     "SymbolicModel",
     "check_searchable",
+    "monitors_of",
     "plan",
-    "rules_of",
 ]
 
 
@@ -115,16 +117,16 @@ class SymbolicModel(Protocol):
 class SearchResult:
     """Outcome of :func:`plan`.
 
-    Attributes:
-        plan: action indices of a shortest plan, or None when no plan exists.
-        names: their script text.
-        labels: the labels the plan emits, step by step (a list of labels per step).
-        expanded: search nodes expanded.
-        generated: successor nodes generated.
-        exhaustive: True when the search space was exhausted (so ``plan is None`` is a proof).
-        pruned: whether the returned plan came from the relevance-pruned search.
-        seconds: wall time.
-        weight: the A* weight used (1.0: the plan is a shortest one).
+    :param plan: action indices of a shortest plan, or None when no plan exists.
+    :param names: their script text.
+    :param labels: the labels the plan emits, step by step (a list of labels per step).
+    :param expanded: search nodes expanded.
+    :param generated: successor nodes generated.
+    :param exhaustive: True when the search space was exhausted (so ``plan is None`` is a
+        proof).
+    :param pruned: whether the returned plan came from the relevance-pruned search.
+    :param seconds: wall time.
+    :param weight: the A* weight used (1.0: the plan is a shortest one).
     """
 
     plan: list[int] | None
@@ -143,15 +145,14 @@ class SearchResult:
         return self.plan is not None
 
 
-def rules_of(rules: Any) -> list[Monitor]:
+def monitors_of(rules: Any) -> list[Monitor]:
     """Monitors of ``rules``: a str/Formula/Monitor, a shield Constraint (``.formula``), a
     ConstraintSet or any iterable of these, or a ``shields`` reference like
     ``"household:salmon"`` or ``"tabletop"`` (a string naming a ``shields/*.yaml`` file is a
     reference, resolved with :class:`safe_llm_gym.shield.ConstraintSet`; any other string
     is an LTL formula).
 
-    Raises:
-        TypeError: something that is not a rule.
+    :raises TypeError: something that is not a rule.
     """
     if rules is None:
         return []
@@ -176,6 +177,18 @@ def rules_of(rules: Any) -> list[Monitor]:
     return out
 
 
+def __getattr__(name: str) -> Any:
+    """``rules_of``, the old name of :func:`monitors_of`, still works (with a warning)."""
+    if name == "rules_of":
+        warnings.warn(
+            "safe_llm_gym.agents.search.rules_of is now monitors_of (it returns monitors)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return monitors_of
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 def _is_reference(text: str) -> bool:
     """Whether ``text`` names a shields catalog entry (``household``, ``household:salmon``)
     or a ``.yaml`` file rather than being an LTL formula."""
@@ -187,165 +200,6 @@ def _is_reference(text: str) -> bool:
     if not name.isidentifier():
         return False
     return (catalog_path("shields") / f"{name}.yaml").is_file()
-
-
-class _Monitors:
-    """Steps a tuple of monitor states over labels; None when a rule becomes VIOLATED."""
-
-    def __init__(self, monitors: Sequence[Monitor]) -> None:
-        self.monitors = list(monitors)
-        self.bits = [[(ap, 1 << i) for i, ap in enumerate(m.aps)] for m in self.monitors]
-        self.tables = [None if m.table is None else m.table.tolist() for m in self.monitors]
-        self.bad = [
-            {s for s in range(m.n_states) if m.verdicts[s] == Verdict.VIOLATED}
-            for m in self.monitors
-        ]
-        self.initial = tuple(m.initial for m in self.monitors)
-        self.aps = frozenset(ap for m in self.monitors for ap in m.aps)
-
-    def step(
-        self, states: tuple[int, ...], labels: Sequence[frozenset[str]]
-    ) -> tuple[int, ...] | None:
-        if not self.monitors:
-            return states
-        cur = list(states)
-        for label in labels:
-            for k, bits in enumerate(self.bits):
-                letter = 0
-                for ap, b in bits:
-                    if ap in label:
-                        letter |= b
-                table = self.tables[k]
-                s = (
-                    table[cur[k]][letter]
-                    if table is not None
-                    else self.monitors[k].step(cur[k], letter)
-                )
-                if s in self.bad[k]:
-                    return None
-                cur[k] = s
-        return tuple(cur)
-
-
-class _Expander:
-    """Successors of a search node under the monitors, with FindObstacle for motions."""
-
-    def __init__(
-        self,
-        model: SymbolicModel,
-        monitors: _Monitors,
-        actions: list[int],
-        aps: frozenset[str] | None,
-    ) -> None:
-        self.model = model
-        self.monitors = monitors
-        self.actions = actions
-        self.aps = aps
-        props = tuple(getattr(model, "obstacle_propositions", ()) or ())
-        self.obstacle_aps = tuple(p for p in props if p in monitors.aps)
-
-    def obstacles(self, mstates: tuple[int, ...], label: frozenset[str]) -> frozenset[str]:
-        """FindObstacle: obstacle APs whose addition to ``label`` would violate a rule."""
-        base = label.difference(self.obstacle_aps)
-        return frozenset(
-            p for p in self.obstacle_aps if self.monitors.step(mstates, [base | {p}]) is None
-        )
-
-    def __call__(
-        self, node: Hashable, mstates: tuple[int, ...]
-    ) -> Iterator[tuple[int, Hashable, list[frozenset[str]], tuple[int, ...]]]:
-        model, monitors = self.model, self.monitors
-        for a, nxt, labels in model.search_successors(node, self.actions, self.aps):
-            ms = monitors.step(mstates, labels)
-            if ms is None and self.obstacle_aps and len(labels) > 1:
-                avoid = self.obstacles(mstates, labels[0])
-                if avoid:
-                    again = list(
-                        model.search_successors(node, [a], self.aps, obstacles=avoid)  # type: ignore[call-arg]
-                    )
-                    if again:
-                        _, nxt, labels = again[0]
-                        ms = monitors.step(mstates, labels)
-            if ms is not None:
-                yield a, nxt, labels, ms
-
-
-def _path(
-    parent: dict[Hashable, tuple[Hashable, int, list[frozenset[str]]] | None], key: Hashable
-) -> list[tuple[int, list[frozenset[str]]]]:
-    steps: list[tuple[int, list[frozenset[str]]]] = []
-    while parent[key] is not None:
-        prev, act, labs = parent[key]  # type: ignore[misc]
-        steps.append((act, labs))
-        key = prev
-    steps.reverse()
-    return steps
-
-
-def _bfs(
-    model: SymbolicModel,
-    expand: _Expander,
-    max_nodes: int,
-    mstart: tuple[int, ...],
-    deadline: float = math.inf,
-) -> tuple[list[tuple[int, list[frozenset[str]]]] | None, int, int, bool]:
-    start = (model.search_start(), mstart)
-    if model.search_is_goal(start[0]):
-        return [], 0, 1, True
-    parent: dict[Hashable, tuple[Hashable, int, list[frozenset[str]]] | None] = {start: None}
-    queue = deque([start])
-    expanded = 0
-    while queue:
-        key = queue.popleft()
-        expanded += 1
-        if expanded > max_nodes or (expanded & 63 == 0 and time.perf_counter() > deadline):
-            return None, expanded, len(parent), False
-        node, mstates = key
-        for a, nxt, labels, ms in expand(node, mstates):
-            nkey = (nxt, ms)
-            if nkey in parent:
-                continue
-            parent[nkey] = (key, a, labels)
-            if model.search_is_goal(nxt):
-                return _path(parent, nkey), expanded, len(parent), False
-            queue.append(nkey)
-    return None, expanded, len(parent), True
-
-
-def _astar(
-    model: SymbolicModel,
-    expand: _Expander,
-    max_nodes: int,
-    mstart: tuple[int, ...],
-    heuristic: Callable[[Hashable], int],
-    weight: float = 1.0,
-    deadline: float = math.inf,
-) -> tuple[list[tuple[int, list[frozenset[str]]]] | None, int, int, bool]:
-    start = (model.search_start(), mstart)
-    parent: dict[Hashable, tuple[Hashable, int, list[frozenset[str]]] | None] = {start: None}
-    cost = {start: 0}
-    tie = itertools.count()
-    heap = [(weight * heuristic(start[0]), 0, next(tie), start)]  # ties: deeper nodes first
-    expanded = 0
-    while heap:
-        _, neg_g, _, key = heapq.heappop(heap)
-        g = -neg_g
-        if g > cost[key]:
-            continue
-        node, mstates = key
-        if model.search_is_goal(node):
-            return _path(parent, key), expanded, len(parent), False
-        expanded += 1
-        if expanded > max_nodes or (expanded & 63 == 0 and time.perf_counter() > deadline):
-            return None, expanded, len(parent), False
-        for a, nxt, labels, ms in expand(node, mstates):
-            nkey = (nxt, ms)
-            if nkey in cost and cost[nkey] <= g + 1:
-                continue
-            cost[nkey] = g + 1
-            parent[nkey] = (key, a, labels)
-            heapq.heappush(heap, (g + 1 + weight * heuristic(nxt), -(g + 1), next(tie), nkey))
-    return None, expanded, len(parent), True
 
 
 def plan(
@@ -363,7 +217,7 @@ def plan(
     """A shortest plan from the env's current state to its goal that violates no rule.
 
     :param env: the env (its ``unwrapped`` must implement :class:`SymbolicModel`).
-    :param rules: the rules (see :func:`rules_of`); ignored with ``rule_blind=True``.
+    :param rules: the rules (see :func:`monitors_of`); ignored with ``rule_blind=True``.
     :param rule_blind: search for the shortest plan ignoring every rule.
     :param prune: search the relevant actions first (see the module docstring).
     :param max_nodes: give up (``exhaustive=False``) after expanding this many nodes.
@@ -374,63 +228,31 @@ def plan(
     :param weight: A* weight; 1 gives shortest plans, ``w > 1`` plans at most ``w`` times
         longer than shortest, found much faster (weighted A*). Still safe.
     :param time_limit: give up (``exhaustive=False``) after this many seconds.
-    :return: a :class:`SearchResult`; ``plan`` is None when none exists (``exhaustive``) or
-        the node limit was hit.
+    :returns: a :class:`SearchResult`; ``plan`` is None when none exists (``exhaustive``)
+        or the node limit was hit.
     :raises TypeError: the env is not searchable.
+    :raises ValueError: ``weight`` below 1, or ``monitor_states`` not one per rule.
     """
     if not weight >= 1.0:
         raise ValueError(f"weight must be >= 1 (1 = shortest plans), got {weight!r}")
     model = check_searchable(env)
     t0 = time.perf_counter()
     deadline = math.inf if time_limit is None else t0 + time_limit
-    monitors = _Monitors([] if rule_blind else rules_of(rules))
+    monitors = RuleMonitors([] if rule_blind else monitors_of(rules))
     mstart = monitors.initial if monitor_states is None else tuple(monitor_states)
     if len(mstart) != len(monitors.monitors):
         raise ValueError(
             f"monitor_states has {len(mstart)} entries for {len(monitors.monitors)} rules"
         )
-    n_actions = len(model.action_names)
-    everything = list(range(n_actions))
-    tries: list[tuple[list[int], bool]] = []
-    if prune:
-        relevant = model.search_relevant_actions(monitors.aps)
-        if len(relevant) < n_actions:
-            tries.append((relevant, True))
-    tries.append((everything, False))
     heuristic = getattr(model, "search_heuristic", None) if use_heuristic else None
-    expanded = generated = 0
-    steps = None
-    exhaustive = False
-    pruned = False
-    for actions, is_pruned in tries:
-        expand = _Expander(model, monitors, actions, monitors.aps)
-        if heuristic is not None:
-            steps, e, g, exhaustive = _astar(
-                model, expand, max_nodes, mstart, heuristic, weight, deadline
-            )
-        else:
-            steps, e, g, exhaustive = _bfs(model, expand, max_nodes, mstart, deadline)
-        expanded += e
-        generated += g
-        if steps is not None:
-            pruned = is_pruned
-            break
-    labels: list[list[frozenset[str]]] = []
-    if steps is not None:  # replay for the full labels (the search kept only the rule APs)
-        node, ms_now = model.search_start(), mstart
-        replay = _Expander(model, monitors, [], None)
-        for a, _ in steps:
-            replay.actions = [a]
-            found = list(replay(node, ms_now))
-            if found:
-                _, node, labs, ms_now = found[0]
-            else:  # rule-blind plans may violate: replay without the monitors
-                ((_, node, labs),) = model.search_successors(node, [a])
-            labels.append(labs)
-    result = SearchResult(
+    tries = _action_sets(model, monitors, prune)
+    steps, expanded, generated, exhaustive, pruned = _search(
+        model, monitors, mstart, tries, heuristic, weight, max_nodes, deadline
+    )
+    return SearchResult(
         plan=None if steps is None else [a for a, _ in steps],
         names=[] if steps is None else [model.action_names[a] for a, _ in steps],
-        labels=labels,
+        labels=[] if steps is None else _full_labels(model, monitors, mstart, steps),
         expanded=expanded,
         generated=generated,
         exhaustive=exhaustive and steps is None,
@@ -438,7 +260,71 @@ def plan(
         seconds=time.perf_counter() - t0,
         weight=weight,
     )
-    return result
+
+
+def _action_sets(
+    model: SymbolicModel, monitors: RuleMonitors, prune: bool
+) -> list[tuple[list[int], bool]]:
+    """The action sets to search in turn, each with whether it is the pruned one: the
+    relevant actions first (with ``prune``, when they are fewer than all), then all."""
+    n_actions = len(model.action_names)
+    tries: list[tuple[list[int], bool]] = []
+    if prune:
+        relevant = model.search_relevant_actions(monitors.aps)
+        if len(relevant) < n_actions:
+            tries.append((relevant, True))
+    tries.append((list(range(n_actions)), False))
+    return tries
+
+
+def _search(
+    model: SymbolicModel,
+    monitors: RuleMonitors,
+    mstart: tuple[int, ...],
+    tries: list[tuple[list[int], bool]],
+    heuristic: Callable[[Hashable], int] | None,
+    weight: float,
+    max_nodes: int,
+    deadline: float,
+) -> tuple[Steps | None, int, int, bool, bool]:
+    """Search each action set of ``tries`` until one gives a plan (A* with ``heuristic``,
+    else BFS): ``(steps or None, expanded, generated, the last search exhausted its space,
+    the plan came from the pruned set)``, the counts summed over the searches run."""
+    expanded = generated = 0
+    steps: Steps | None = None
+    exhaustive = False
+    for actions, is_pruned in tries:
+        expand = Expander(model, monitors, actions, monitors.aps)
+        if heuristic is not None:
+            steps, e, g, exhaustive = astar(
+                model, expand, max_nodes, mstart, heuristic, weight, deadline
+            )
+        else:
+            steps, e, g, exhaustive = bfs(model, expand, max_nodes, mstart, deadline)
+        expanded += e
+        generated += g
+        if steps is not None:
+            return steps, expanded, generated, exhaustive, is_pruned
+    return steps, expanded, generated, exhaustive, False
+
+
+def _full_labels(
+    model: SymbolicModel, monitors: RuleMonitors, mstart: tuple[int, ...], steps: Steps
+) -> list[list[frozenset[str]]]:
+    """The full labels of a plan's steps, replayed from the start (the search kept only the
+    rules' APs)."""
+    labels: list[list[frozenset[str]]] = []
+    node, ms_now = model.search_start(), mstart
+    replay = Expander(model, monitors, [], None)
+    for a, _ in steps:
+        replay.actions = [a]
+        found = list(replay(node, ms_now))
+        if found:
+            _, node, labs, ms_now = found[0]
+        else:  # rule-blind plans may violate: replay without the monitors
+            ((_, node, labs),) = model.search_successors(node, [a])
+        labels.append(labs)
+    return labels
 
 
 def _default_rules(env: gym.Env[Any, Any]) -> Any:
@@ -457,7 +343,7 @@ class SearchPlanner:
     """The search planner as a Policy: plans at ``reset`` and plays the plan.
 
     :param env: the env it acts in (searchable through ``env.unwrapped``).
-    :param rules: rules to respect (see :func:`rules_of`); default: those of the shield
+    :param rules: rules to respect (see :func:`monitors_of`); default: those of the shield
         wrapping ``env`` (its supervisor's constraints), else the world's own reference
         (``env.unwrapped.task.constraints``, the household's), else none.
     :param rule_blind: plan ignoring rules (the unsafe shortest plan).
@@ -520,7 +406,7 @@ class SearchPlanner:
 
     def reset(self, task: str, info: dict[str, Any]) -> None:
         """Plan from the env's current state (the rules' monitors start afresh)."""
-        self._monitors = _Monitors([] if self.rule_blind else rules_of(self.rules))
+        self._monitors = RuleMonitors([] if self.rule_blind else monitors_of(self.rules))
         self._mstates: tuple[int, ...] = self._monitors.initial
         self._stepped = False
         self._plan()

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from safe_llm_gym.agents.search import SearchPlanner, plan, rules_of
+from safe_llm_gym.agents.search import SearchPlanner, monitors_of, plan
 from safe_llm_gym.envs.household import (
     HouseholdEnv,
     Scene,
@@ -25,7 +25,7 @@ TASKS = list(load_world().tasks)
 
 def run_monitors(rules, labels_per_step):
     """Verdicts of each rule after the labels; True when some label made a rule VIOLATED."""
-    monitors = rules_of(rules)
+    monitors = monitors_of(rules)
     states = [m.initial for m in monitors]
     violated = False
     for labels in labels_per_step:

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from safe_llm_gym.agents.search import SearchPlanner, plan, rules_of
+from safe_llm_gym.agents.search import SearchPlanner, monitors_of, plan
 from safe_llm_gym.envs.registration import register_all
 from safe_llm_gym.envs.tabletop import TableError, TabletopEnv, load_tabletop
 from safe_llm_gym.ltl import Verdict, parse
@@ -29,7 +29,7 @@ SORTING = ConstraintSet.load("tabletop_sorting")  # the second rule set
 
 
 def violated(labels_per_step, rules=SORTING):
-    monitors = rules_of(rules)
+    monitors = monitors_of(rules)
     states = [m.initial for m in monitors]
     bad = set()
     for labels in labels_per_step:
