@@ -35,6 +35,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
+from safe_llm_gym.errors import RunError
+
 __all__ = [
     "Backend",
     "backend_identity",
@@ -48,8 +50,9 @@ __all__ = [
 _ROLES = ("system", "user", "assistant")
 
 
-class BackendError(RuntimeError):
-    """A backend could not produce an answer (bad configuration, malformed reply, ...)."""
+class BackendError(RunError):
+    """A backend could not produce an answer (bad configuration, malformed reply, ...); a
+    :class:`~safe_llm_gym.errors.RunError`, so also a :class:`RuntimeError`."""
 
 
 class BackendUnavailable(BackendError):
