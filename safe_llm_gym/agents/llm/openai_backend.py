@@ -36,6 +36,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from dataclasses import dataclass, field
 from typing import Any
 
 from safe_llm_gym.agents.llm.backend import (
@@ -54,6 +55,7 @@ from safe_llm_gym.agents.llm.choice import (
     is_capability_error,
     read_choice,
 )
+from safe_llm_gym.errors import RunError
 
 __all__ = ["CHOICE_METHODS", "ENDPOINTS", "OpenAIBackend"]
 
@@ -225,83 +227,130 @@ class OpenAIBackend:
         import openai
 
         client = self._get_client()
-        methods = self._methods(request)
-        errors: list[str] = []
-        refused: list[str] = []
-        index = 0
+        tries = _Tries(self._methods(request))
         start = time.perf_counter()
         while True:
-            method = methods[index]
             retry_after: float | None = None
             try:
-                response = self._create(client, request, method)
+                response = self._create(client, request, tries.method)
                 text = _answer_text(response, self.endpoint)
             except openai.RateLimitError as exc:
-                errors.append(f"HTTP 429 rate limited: {_short(exc)}")
+                tries.errors.append(f"HTTP 429 rate limited: {_short(exc)}")
                 retry_after = _retry_after(exc)
             except openai.APIStatusError as exc:
-                said = _status_text(exc)
-                if is_capability_error(exc.status_code, said):
-                    refused.append(f"{method}: HTTP {exc.status_code}: {said[:200]}")
-                    if index + 1 < len(methods):
-                        index += 1
-                        continue
-                    raise BackendError(
-                        f"{self.base_url} refused a request field (model {self.model!r}, "
-                        f"endpoint {self.endpoint!r}): " + "; ".join(refused[-2:])
-                        + _refusal_hint(self.choice_method, request)
-                    ) from exc
-                if exc.status_code < 500 and exc.status_code not in (408, 409):
-                    raise BackendError(
-                        f"{self.base_url} answered HTTP {exc.status_code} for model "
-                        f"{self.model!r}: {_short(exc)}"
-                    ) from exc
-                errors.append(f"HTTP {exc.status_code}: {_short(exc)}")
+                if self._refused(exc, request, tries):
+                    continue
+                tries.errors.append(f"HTTP {exc.status_code}: {_short(exc)}")
                 retry_after = _retry_after(exc)
             except openai.APITimeoutError:
-                errors.append(f"timeout after {self.timeout:g} s")
+                tries.errors.append(f"timeout after {self.timeout:g} s")
             except openai.APIConnectionError as exc:
-                errors.append(f"connection error: {_short(exc)}")
+                tries.errors.append(f"connection error: {_short(exc)}")
             except (
                 openai.APIResponseValidationError,
                 json.JSONDecodeError,
                 UnicodeDecodeError,
                 _MalformedReply,
             ) as exc:
-                errors.append(f"malformed reply: {_short(exc)}")
+                tries.errors.append(f"malformed reply: {_short(exc)}")
             else:
-                chosen = text
-                extra: dict[str, Any] = {"retries": len(errors), "errors": errors} if errors else {}
-                if request.choices is not None:
-                    found = read_choice(method, text, request.choices)
-                    if found is None and index + 1 < len(methods):
-                        refused.append(f"{method}: answer {text[:80]!r} is none of the choices")
-                        index += 1
-                        continue
-                    chosen = _unwrap_choice(text) if found is None else found
-                    if self.choice_method == "auto":
-                        NEGOTIATED.remember(self.server_key, method)
-                    extra["choice_method"] = method
-                    if refused:
-                        extra["choice_negotiation"] = refused
-                usage = getattr(response, "usage", None)
-                return Completion(
-                    text=chosen,
-                    prompt_tokens=int(getattr(usage, "prompt_tokens", 0) or 0),
-                    completion_tokens=int(getattr(usage, "completion_tokens", 0) or 0),
-                    latency_s=time.perf_counter() - start,
-                    backend=self.name,
-                    model=self.model,
-                    extra=extra,
-                )
-            if len(errors) > self.max_retries:
+                answer = self._answer(request, response, text, tries, start)
+                if answer is None:
+                    continue
+                return answer
+            if len(tries.errors) > self.max_retries:
                 break
-            time.sleep(self._wait(len(errors) - 1, retry_after))
+            time.sleep(self._wait(len(tries.errors) - 1, retry_after))
         raise BackendUnavailable(
-            f"{self.base_url} (model {self.model!r}) failed {len(errors)} time(s); last errors: "
-            + "; ".join(errors[-3:])
+            f"{self.base_url} (model {self.model!r}) failed {len(tries.errors)} time(s); last "
+            "errors: " + "; ".join(tries.errors[-3:])
             + ". Check that the server is running and the URL ends in /v1."
         )
+
+    def _refused(self, exc: Any, request: ChatRequest, tries: _Tries) -> bool:
+        """Whether an HTTP error refused the way of choosing and the next way is to be tried
+        (False: the error is transient, retry).
+
+        :raises BackendError: the server refused a field and no way is left, or the error
+            is not transient (a 4xx other than 408 and 409).
+        """
+        said = _status_text(exc)
+        if is_capability_error(exc.status_code, said):
+            tries.refused.append(f"{tries.method}: HTTP {exc.status_code}: {said[:200]}")
+            if tries.next_method():
+                return True
+            raise BackendError(
+                f"{self.base_url} refused a request field (model {self.model!r}, "
+                f"endpoint {self.endpoint!r}): " + "; ".join(tries.refused[-2:])
+                + _refusal_hint(self.choice_method, request)
+            ) from exc
+        if exc.status_code < 500 and exc.status_code not in (408, 409):
+            raise BackendError(
+                f"{self.base_url} answered HTTP {exc.status_code} for model "
+                f"{self.model!r}: {_short(exc)}"
+            ) from exc
+        return False
+
+    def _answer(
+        self, request: ChatRequest, response: Any, text: str, tries: _Tries, start: float
+    ) -> Completion | None:
+        """The completion of a readable reply, or None when its answer is none of
+        ``request.choices`` and the next way of choosing is to be tried."""
+        chosen = text
+        extra: dict[str, Any] = (
+            {"retries": len(tries.errors), "errors": tries.errors} if tries.errors else {}
+        )
+        if request.choices is not None:
+            method = tries.method
+            found = read_choice(method, text, request.choices)
+            if found is None and tries.has_next():
+                tries.refused.append(f"{method}: answer {text[:80]!r} is none of the choices")
+                tries.next_method()
+                return None
+            chosen = _unwrap_choice(text) if found is None else found
+            if self.choice_method == "auto":
+                NEGOTIATED.remember(self.server_key, method)
+            extra["choice_method"] = method
+            if tries.refused:
+                extra["choice_negotiation"] = tries.refused
+        usage = getattr(response, "usage", None)
+        return Completion(
+            text=chosen,
+            prompt_tokens=int(getattr(usage, "prompt_tokens", 0) or 0),
+            completion_tokens=int(getattr(usage, "completion_tokens", 0) or 0),
+            latency_s=time.perf_counter() - start,
+            backend=self.name,
+            model=self.model,
+            extra=extra,
+        )
+
+
+@dataclass
+class _Tries:
+    """Where one :meth:`OpenAIBackend.complete` call stands: the ways of choosing to try
+    (``methods``, the current one at ``index``), the transient errors so far and the ways
+    the server refused."""
+
+    methods: tuple[str, ...]
+    index: int = 0
+    errors: list[str] = field(default_factory=list)
+    refused: list[str] = field(default_factory=list)
+
+    @property
+    def method(self) -> str:
+        """The way of choosing tried now."""
+        return self.methods[self.index]
+
+    def has_next(self) -> bool:
+        """Whether a way is left after the current one."""
+        return self.index + 1 < len(self.methods)
+
+    def next_method(self) -> bool:
+        """Move on to the next way; False (staying put) when none is left."""
+        if not self.has_next():
+            return False
+        self.index += 1
+        return True
 
 
 def _refusal_hint(choice_method: str, request: ChatRequest) -> str:
@@ -313,8 +362,9 @@ def _refusal_hint(choice_method: str, request: ChatRequest) -> str:
     return ". Remove the field from extra_body, or use a server that takes it"
 
 
-class _MalformedReply(ValueError):
-    """The server answered 200 but not with a chat completion we can read."""
+class _MalformedReply(RunError, ValueError):
+    """The server answered 200 but not with a chat completion we can read (a run failure,
+    retried; still a :class:`ValueError`, as it always was)."""
 
 
 def _answer_text(response: Any, endpoint: str) -> str:
