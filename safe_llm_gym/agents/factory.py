@@ -50,9 +50,9 @@ Example:
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import gymnasium as gym
 
@@ -177,95 +177,130 @@ def make_agent(
     label = name if name is not None else agent if isinstance(agent, str) else "agent"
     source = str(config.get("_source") or (f"agent {name!r}" if name else "agent config"))
     _check_keys(config, _KEYS[kind], source)
-    if kind == "llm":
-        from safe_llm_gym.agents.llm.factory import make_client
-        from safe_llm_gym.agents.llm.planner import LLMPlanner
+    return _BUILDERS[kind](config, env, _Where(label, source), episode_seed)
 
-        block = config.get("backend")
-        if block is not None and not isinstance(block, Mapping):
-            raise ValueError(
-                f"{source}: an llm agent needs a 'backend:' mapping, got {type(block).__name__}"
-            )
-        backend = dict(block or {})
-        if "kind" not in backend:
-            raise ValueError(f"{source}: backend needs a 'kind'")
-        client = make_client(backend, cache=config.get("cache"), log=config.get("log"))
-        kwargs: dict[str, Any] = {
-            k: config[k]
-            for k in (
-                "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
-                "examples_k", "rules_text",
-            )
-            if k in config
-        }
-        prompt = config.get("prompt", "household")
-        if isinstance(prompt, Mapping):
-            from safe_llm_gym.agents.llm.prompts import PromptTemplate
 
-            prompt = PromptTemplate.from_mapping(f"{label}.prompt", dict(prompt), source)
-        temperature = float(config.get("temperature", 0.0))
-        if episode_seed is None:
-            seed = config.get("seed")
-        else:
-            # at temperature 0 the seed changes nothing but the cache key: leave it out so
-            # identical prompts are answered once -- unless it draws the example plans (a
-            # library), where it only changes which examples the prompt shows
-            seed = episode_seed if temperature > 0 or config.get("library") else None
-        return LLMPlanner.for_env(
-            env,
-            client,
-            mode=str(config.get("mode", "supervised")),
-            action_filter=str(config.get("action_filter", "executable")),
-            prompt=prompt,
-            temperature=temperature,
-            seed=seed,
-            **kwargs,
-        )
-    if kind == "random":
-        # only a mask-mode agent may pick among the safe actions: an unshielded (monitor)
-        # random baseline that used env.action_masks() would in effect be shielded
-        return RandomPolicy(
-            env.action_space,
-            seed=config.get("seed") if episode_seed is None else episode_seed,
-            env=env,
-            use_mask=bool(config.get("use_mask", config.get("shield_mode") == "mask")),
-        )
-    if kind == "search":
-        from safe_llm_gym.agents.search import SearchPlanner
+class _Where(NamedTuple):
+    """How an entry is named: ``label`` in an inline prompt template's name, ``source`` (its
+    YAML file and line, or ``agent 'name'``) in error messages."""
 
-        options: dict[str, Any] = {}
-        if "weight" in config:
-            options["weight"] = float(config["weight"])
-        for key in ("time_limit", "fallback_time_limit"):
-            if key in config:
-                options[key] = _seconds(config[key])
-        return SearchPlanner(
-            env,
-            rule_blind=bool(config.get("rule_blind", False)),
-            prune=bool(config.get("prune", True)),
-            replan=bool(config.get("replan", True)),
-            **options,
+    label: str
+    source: str
+
+
+def _make_llm(
+    config: dict[str, Any], env: gym.Env[Any, Any], where: _Where, episode_seed: int | None
+) -> Policy:
+    """An :class:`~safe_llm_gym.agents.llm.planner.LLMPlanner` for an ``llm`` entry."""
+    from safe_llm_gym.agents.llm.factory import make_client
+    from safe_llm_gym.agents.llm.planner import LLMPlanner
+
+    source = where.source
+    block = config.get("backend")
+    if block is not None and not isinstance(block, Mapping):
+        raise ValueError(
+            f"{source}: an llm agent needs a 'backend:' mapping, got {type(block).__name__}"
         )
-    if kind == "python":
-        factory = config.get("factory")
-        if not isinstance(factory, str):
-            raise ValueError(f"{source}: a python agent needs factory: module:function")
-        extra = config.get("options") or {}
-        if not isinstance(extra, Mapping):
-            raise ValueError(f"{source}: a python agent's options must be a mapping")
-        seed = config.get("seed") if episode_seed is None else episode_seed
-        make = load_reference(factory, "factory", callable_only=True)
-        policy: Policy = make(env=env, seed=seed, **dict(extra))
-        return policy
-    # rl
+    backend = dict(block or {})
+    if "kind" not in backend:
+        raise ValueError(f"{source}: backend needs a 'kind'")
+    client = make_client(backend, cache=config.get("cache"), log=config.get("log"))
+    kwargs: dict[str, Any] = {
+        k: config[k]
+        for k in (
+            "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
+            "examples_k", "rules_text",
+        )
+        if k in config
+    }
+    prompt = config.get("prompt", "household")
+    if isinstance(prompt, Mapping):
+        from safe_llm_gym.agents.llm.prompts import PromptTemplate
+
+        prompt = PromptTemplate.from_mapping(f"{where.label}.prompt", dict(prompt), source)
+    temperature = float(config.get("temperature", 0.0))
+    if episode_seed is None:
+        seed = config.get("seed")
+    else:
+        # at temperature 0 the seed changes nothing but the cache key: leave it out so
+        # identical prompts are answered once -- unless it draws the example plans (a
+        # library), where it only changes which examples the prompt shows
+        seed = episode_seed if temperature > 0 or config.get("library") else None
+    return LLMPlanner.for_env(
+        env,
+        client,
+        mode=str(config.get("mode", "supervised")),
+        action_filter=str(config.get("action_filter", "executable")),
+        prompt=prompt,
+        temperature=temperature,
+        seed=seed,
+        **kwargs,
+    )
+
+
+def _make_random(
+    config: dict[str, Any], env: gym.Env[Any, Any], where: _Where, episode_seed: int | None
+) -> Policy:
+    """A :class:`~safe_llm_gym.agents.policy.RandomPolicy` for a ``random`` entry."""
+    # only a mask-mode agent may pick among the safe actions: an unshielded (monitor)
+    # random baseline that used env.action_masks() would in effect be shielded
+    return RandomPolicy(
+        env.action_space,
+        seed=config.get("seed") if episode_seed is None else episode_seed,
+        env=env,
+        use_mask=bool(config.get("use_mask", config.get("shield_mode") == "mask")),
+    )
+
+
+def _make_search(
+    config: dict[str, Any], env: gym.Env[Any, Any], where: _Where, episode_seed: int | None
+) -> Policy:
+    """A :class:`~safe_llm_gym.agents.search.SearchPlanner` for a ``search`` entry."""
+    from safe_llm_gym.agents.search import SearchPlanner
+
+    options: dict[str, Any] = {}
+    if "weight" in config:
+        options["weight"] = float(config["weight"])
+    for key in ("time_limit", "fallback_time_limit"):
+        if key in config:
+            options[key] = _seconds(config[key])
+    return SearchPlanner(
+        env,
+        rule_blind=bool(config.get("rule_blind", False)),
+        prune=bool(config.get("prune", True)),
+        replan=bool(config.get("replan", True)),
+        **options,
+    )
+
+
+def _make_python(
+    config: dict[str, Any], env: gym.Env[Any, Any], where: _Where, episode_seed: int | None
+) -> Policy:
+    """What a ``python`` entry's ``factory`` returns for ``env``."""
+    factory = config.get("factory")
+    if not isinstance(factory, str):
+        raise ValueError(f"{where.source}: a python agent needs factory: module:function")
+    extra = config.get("options") or {}
+    if not isinstance(extra, Mapping):
+        raise ValueError(f"{where.source}: a python agent's options must be a mapping")
+    seed = config.get("seed") if episode_seed is None else episode_seed
+    make = load_reference(factory, "factory", callable_only=True)
+    policy: Policy = make(env=env, seed=seed, **dict(extra))
+    return policy
+
+
+def _make_rl(
+    config: dict[str, Any], env: gym.Env[Any, Any], where: _Where, episode_seed: int | None
+) -> Policy:
+    """A trained model (:func:`~safe_llm_gym.agents.rl.load_policy`) for an ``rl`` entry."""
     from safe_llm_gym.agents.rl import load_policy
 
     path = config.get("model_path") or config.get("model")
     if not path:
         raise ValueError(
-            f"{source}: an rl agent needs model_path=... (or 'model: PATH/model.zip' in its "
-            "config; --agent-option model=PATH on the command line): a model.zip written by "
-            "safe_llm_gym.agents.rl.train / `safe-llm-gym train`"
+            f"{where.source}: an rl agent needs model_path=... (or 'model: PATH/model.zip' in "
+            "its config; --agent-option model=PATH on the command line): a model.zip written "
+            "by safe_llm_gym.agents.rl.train / `safe-llm-gym train`"
         )
     algorithm = config.get("algorithm")
     return load_policy(
@@ -274,3 +309,14 @@ def make_agent(
         algorithm=None if algorithm is None else str(algorithm),
         deterministic=bool(config.get("deterministic", True)),
     )
+
+
+_BUILDERS: dict[
+    str, Callable[[dict[str, Any], gym.Env[Any, Any], _Where, int | None], Policy]
+] = {
+    "llm": _make_llm,
+    "random": _make_random,
+    "search": _make_search,
+    "python": _make_python,
+    "rl": _make_rl,
+}
