@@ -220,12 +220,7 @@ def train(
         raise ValueError(f"total_timesteps must be >= 1, got {total_timesteps}")
     env_obj = _make_env(env, shield_mode, env_kwargs or {})
     if algorithm == "MaskablePPO":
-        try:
-            env_obj.get_wrapper_attr("action_masks")
-        except AttributeError:
-            raise ValueError(
-                "MaskablePPO needs an env with action_masks(): make it with shield_mode='mask'"
-            ) from None
+        _check_maskable(env_obj)
     params = dict(hyperparameters or {})
     policy = params.pop("policy", None) or (
         "MultiInputPolicy"
@@ -246,30 +241,46 @@ def train(
         "hyperparameters": {"policy": policy, **params},
         "seed": seed,
     }
-    model_path = curve_path = None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        model_path = out / "model.zip"
-        model.save(model_path)
-        curve_path = out / "curve.csv"
-        summary = {
-            **config,
-            "total_cost": callback.total_cost,
-            "episodes": len(callback.episodes),
-            "timesteps": int(model.num_timesteps),
-            "wall_s": wall,
-        }
-        (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
-    return TrainResult(
+    result = TrainResult(
         model=model,
         total_cost=callback.total_cost,
         episodes=callback.episodes,
         timesteps=int(model.num_timesteps),
-        model_path=model_path,
-        curve_path=curve_path,
+        model_path=None,
+        curve_path=None,
         wall_s=wall,
         config=config,
     )
+    if out is not None:
+        _save(result, out)
+    return result
+
+
+def _check_maskable(env: gym.Env[Any, Any]) -> None:
+    """:raises ValueError: ``env`` has no ``action_masks()`` for MaskablePPO."""
+    try:
+        env.get_wrapper_attr("action_masks")
+    except AttributeError:
+        raise ValueError(
+            "MaskablePPO needs an env with action_masks(): make it with shield_mode='mask'"
+        ) from None
+
+
+def _save(result: TrainResult, out: Path) -> None:
+    """Write ``model.zip`` and ``summary.json`` into ``out`` (``curve.csv`` is written as
+    training goes) and set ``result``'s paths."""
+    out.mkdir(parents=True, exist_ok=True)
+    result.model_path = out / "model.zip"
+    result.model.save(result.model_path)
+    result.curve_path = out / "curve.csv"
+    summary = {
+        **result.config,
+        "total_cost": result.total_cost,
+        "episodes": len(result.episodes),
+        "timesteps": result.timesteps,
+        "wall_s": result.wall_s,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
 
 
 def train_agent(
