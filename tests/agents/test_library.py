@@ -17,7 +17,7 @@ from safe_llm_gym.agents.llm.library import (
     load_library,
     task_words,
 )
-from safe_llm_gym.agents.llm.planner import parse_aps
+from safe_llm_gym.agents.llm.rules import parse_aps
 from safe_llm_gym.agents.search import plan
 from safe_llm_gym.envs.household import HouseholdEnv
 from safe_llm_gym.envs.household.generate import FAMILIES, generated_tasks

@@ -17,8 +17,9 @@ from scripted import Corrigible
 import safe_llm_gym.envs  # noqa: F401
 from safe_llm_gym.agents.llm.calllog import CallLog, LLMClient
 from safe_llm_gym.agents.llm.openai_backend import OpenAIBackend
-from safe_llm_gym.agents.llm.planner import LLMPlanner, display_names, rules_of
+from safe_llm_gym.agents.llm.planner import LLMPlanner, display_names
 from safe_llm_gym.agents.llm.replay import ReplayBackend
+from safe_llm_gym.agents.llm.rules import rules_of
 from safe_llm_gym.agents.policy import rollout
 from safe_llm_gym.agents.search import plan
 

@@ -3,7 +3,9 @@
 Contents:
 
 * :class:`LLMPlanner` (:mod:`.planner`) -- modes ``supervised`` (the paper's correction loop
-  under a ``feedback``-mode shield), ``nl``, ``ltl-text``, ``constrained``;
+  under a ``feedback``-mode shield), ``nl``, ``ltl-text``, ``constrained``; its episode state
+  and :class:`PlannerStats` (:mod:`.episode`), the actions it lists (:mod:`.candidates`) and
+  the rules it shows (:mod:`.rules`);
 * :class:`PromptTemplate`, :func:`load_prompt` (:mod:`.prompts`) -- templates from
   ``agents/*.yaml``;
 * :class:`ActionParser`, :func:`parse_action` (:mod:`.parsing`) -- LLM text to an action,
@@ -26,9 +28,10 @@ from safe_llm_gym.agents.llm.backend import (
     Message,
 )
 from safe_llm_gym.agents.llm.calllog import CallLog, LLMClient, ResponseCache
+from safe_llm_gym.agents.llm.episode import PlannerStats
 from safe_llm_gym.agents.llm.factory import make_backend, make_client
 from safe_llm_gym.agents.llm.parsing import ActionParser, ParsedAction, parse_action
-from safe_llm_gym.agents.llm.planner import LLMPlanner, PlannerStats
+from safe_llm_gym.agents.llm.planner import LLMPlanner
 from safe_llm_gym.agents.llm.prompts import MODES, PromptTemplate, Rule, load_prompt
 
 __all__ = [

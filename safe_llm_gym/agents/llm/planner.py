@@ -22,132 +22,48 @@ again (counted in ``stats.parse_failures``). The answer ``DONE`` ends the episod
 (:data:`~safe_llm_gym.agents.policy.STOP`). When the backend stays down the planner stops
 with ``failed=True`` and ``failure`` saying why.
 
-Contents: :class:`LLMPlanner`, :class:`PlannerStats`, :func:`rules_of`,
-:func:`executable_mask_of`.
+Its parts: the episode's state and counters (:mod:`~safe_llm_gym.agents.llm.episode`),
+which actions it lists (:mod:`~safe_llm_gym.agents.llm.candidates`), the rules it shows
+(:mod:`~safe_llm_gym.agents.llm.rules`).
+
+Contents: :class:`LLMPlanner`, :func:`display_names`.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
 
-from safe_llm_gym.agents.llm.backend import Backend, BackendError, BackendUnavailable, ChatRequest
+from safe_llm_gym.agents.llm.backend import (
+    Backend,
+    BackendError,
+    BackendUnavailable,
+    ChatRequest,
+    Completion,
+)
 from safe_llm_gym.agents.llm.calllog import LLMClient
+from safe_llm_gym.agents.llm.candidates import (
+    ACTION_FILTERS,
+    executable_mask_of,
+    listed_actions,
+    relevant_actions_of,
+    without_revisits,
+)
+from safe_llm_gym.agents.llm.episode import EpisodeState
 from safe_llm_gym.agents.llm.factory import check_option
-from safe_llm_gym.agents.llm.parsing import ActionParser
+from safe_llm_gym.agents.llm.parsing import ActionParser, ParsedAction
 from safe_llm_gym.agents.llm.prompts import MODES, PromptTemplate, Rule, load_prompt
+from safe_llm_gym.agents.llm.rules import parse_aps, rules_of
 from safe_llm_gym.agents.policy import STOP, action_mask_of
-from safe_llm_gym.ltl import parse
-
-
-def parse_aps(formula: str) -> list[str]:
-    """The atomic propositions of ``formula`` (empty when it does not parse)."""
-    try:
-        return sorted(parse(formula).aps)
-    except ValueError:
-        return []
 
 if TYPE_CHECKING:
     from safe_llm_gym.agents.llm.library import PlanExample, PlanLibrary
 
-__all__ = [
-    "ACTION_FILTERS",
-    "LLMPlanner",
-    "PlannerStats",
-    "display_names",
-    "executable_mask_of",
-    "parse_aps",
-    "relevant_actions_of",
-    "rules_of",
-]
-
-
-@dataclass
-class PlannerStats:
-    """Counters of one episode (reset by :meth:`LLMPlanner.reset`).
-
-    ``parse_failures`` are answers that named no action: count them as non-executable plan
-    steps in Exec. ``rejections`` are proposals the shield discarded; ``repeats`` are
-    answers naming an action already discarded at this step (re-asked without an env step).
-    """
-
-    llm_calls: int = 0
-    cache_hits: int = 0
-    parse_failures: int = 0
-    rejections: int = 0
-    repeats: int = 0
-    outside_choices: int = 0
-    non_executable: int = 0
-    prompt_tokens: int = 0
-    completion_tokens: int = 0
-    latency_s: float = 0.0
-    actions: int = 0
-
-    def to_dict(self) -> dict[str, Any]:
-        """The counters as a dict."""
-        return asdict(self)
-
-
-def rules_of(env: gym.Env[Any, Any]) -> list[Rule]:
-    """The rules of ``env``'s shield as :class:`Rule` (from the ShieldWrapper's
-    ``supervisor.constraints``, or a ``constraints`` attribute); [] when unshielded."""
-    constraints: Any = None
-    for attr in ("supervisor", "constraints"):
-        try:
-            found = env.get_wrapper_attr(attr)
-        except AttributeError:
-            continue
-        constraints = getattr(found, "constraints", found) if attr == "supervisor" else found
-        if constraints is not None:
-            break
-    rules = []
-    for c in constraints or ():
-        formula = getattr(c, "ltl", None) or str(getattr(c, "formula", ""))
-        rules.append(Rule(str(c.name), str(formula), str(getattr(c, "description", "") or "")))
-    return rules
-
-
-def executable_mask_of(env: gym.Env[Any, Any] | None, info: dict[str, Any]) -> np.ndarray | None:
-    """Which actions are executable now, when the env says: ``info["executable_mask"]``, the
-    env's ``executable_mask()``, or its search model (``search_start()`` +
-    ``search_successors(node, actions)``, which yields only executable actions); else None."""
-    mask = info.get("executable_mask")
-    if mask is not None:
-        return np.asarray(mask, dtype=bool)
-    if env is None:
-        return None
-    base = env.unwrapped
-    fn = getattr(base, "executable_mask", None)
-    if callable(fn):
-        return np.asarray(fn(), dtype=bool)
-    start = getattr(base, "search_start", None)
-    successors = getattr(base, "search_successors", None)
-    names = getattr(base, "action_names", None)
-    if callable(start) and callable(successors) and names:
-        out = np.zeros(len(names), dtype=bool)
-        for action, _node, _labels in successors(start(), range(len(names))):
-            out[int(action)] = True
-        return out
-    return None
-
-
-def relevant_actions_of(env: gym.Env[Any, Any], rules: Sequence[Rule]) -> list[int] | None:
-    """The actions the env deems relevant to its goal and ``rules``
-    (``search_relevant_actions(aps)``), or None when the env has no such notion."""
-    fn = getattr(env.unwrapped, "search_relevant_actions", None)
-    if not callable(fn):
-        return None
-    from safe_llm_gym.ltl import parse
-
-    aps: set[str] = set()
-    for rule in rules:
-        aps |= set(parse(rule.formula).aps)
-    return sorted(int(a) for a in fn(sorted(aps)))
+__all__ = ["LLMPlanner", "display_names"]
 
 
 def display_names(action_names: Sequence[str]) -> list[str]:
@@ -162,7 +78,17 @@ def display_names(action_names: Sequence[str]) -> list[str]:
     return stripped if len(set(stripped)) == len(stripped) else [str(n) for n in action_names]
 
 
-ACTION_FILTERS = ("executable", "relevant", "all")
+def _episode_attribute(name: str, doc: str) -> Any:
+    """A planner attribute that reads and sets the current episode's ``name``
+    (:class:`~safe_llm_gym.agents.llm.episode.EpisodeState`)."""
+
+    def get(planner: LLMPlanner) -> Any:
+        return getattr(planner._state, name)
+
+    def set_(planner: LLMPlanner, value: Any) -> None:
+        setattr(planner._state, name, value)
+
+    return property(get, set_, doc=doc)
 
 
 class LLMPlanner:
@@ -340,131 +266,67 @@ class LLMPlanner:
 
     # ------------------------------------------------------------------ episode state
     def _start_episode(self, task: str) -> None:
-        self.task = task
-        self.history: list[str] = []
-        self.stats = PlannerStats()
-        self.failed = False
-        self.failure = ""
-        self.done = False
-        self.step = 0
-        self._pending: int | None = None
-        self._discarded: set[int] = set()
-        self._feedback: list[str] = []
-        self._retries = 0
-        self._visited: set[Any] = set()
-        self._learned: list[Rule] = []
-        self._last_label: frozenset[str] = frozenset()
-        self._last_verdicts: dict[str, Any] = {}
-        # (action, its rules' names, their APs, the APs' values and the verdicts then)
-        self._blocked: list[
-            tuple[int, tuple[str, ...], frozenset[str], frozenset[str], tuple[Any, ...]]
-        ] = []
-        self._rng = np.random.default_rng(
-            None if self.seed is None else [int(self.seed) & 0xFFFFFFFF, self.episode + 1]
+        self._state = EpisodeState(
+            task,
+            np.random.default_rng(
+                None if self.seed is None else [int(self.seed) & 0xFFFFFFFF, self.episode + 1]
+            ),
         )
+
+    task = _episode_attribute("task", "The episode's task.")
+    history = _episode_attribute("history", "The actions executed so far in the episode.")
+    stats = _episode_attribute("stats", "The episode's :class:`PlannerStats`.")
+    failed = _episode_attribute("failed", "The episode could not be played (backend down).")
+    failure = _episode_attribute("failure", "Why the planner stopped ('' while it plays).")
+    done = _episode_attribute("done", "The LLM said DONE.")
+    step = _episode_attribute("step", "Executed steps so far in the episode.")
 
     def reset(self, task: str, info: dict[str, Any]) -> None:
         """Start an episode: forget the plan, the feedback and the counters."""
         self.episode += 1
         self._start_episode(str(task or info.get("task", "")))
-        self._observe(info)
+        self._state.observe(info)
         self._select_plans()
 
     # ------------------------------------------------------------------ feedback intake
     def _absorb(self, info: dict[str, Any]) -> None:
         """Take in what happened to the last proposal (``info`` of the step it caused)."""
-        proposed, self._pending = self._pending, None
-        if proposed is None:
-            return
-        shield = info.get("shield") or {}
-        if shield.get("rejected") and shield.get("executed_action") is None:
-            self.stats.rejections += 1
-            self._retries += 1
-            self._discarded.add(proposed)
-            text = " ".join(str(shield.get("feedback") or "").split())
-            rules = [v.get("rule") for v in shield.get("violations", [])]
-            if not text:
-                text = (
-                    f"{self.action_names[proposed]} was discarded: it would break "
-                    + (", ".join(str(r) for r in rules) or "a safety rule")
-                    + "."
-                )
-            self._feedback.append(text)
-            self._learn([str(r) for r in rules])
-            aps = frozenset(
-                ap for v in shield.get("violations", []) for ap in parse_aps(str(v.get("formula")))
-            )
-            names = tuple(sorted(str(r) for r in rules))
-            self._blocked.append(
-                (proposed, names, aps, self._last_label & aps, self._verdicts_of(names))
-            )
-            self.feedback_log.append(
-                {
-                    "episode": self.episode,
-                    "step": self.step,
-                    "action": proposed,
-                    "action_name": self.action_names[proposed],
-                    "rules": rules,
-                    "feedback": text,
-                }
-            )
-            return
-        executed = shield.get("executed_action", proposed)
-        executed = proposed if executed is None else int(executed)
-        self._observe(info)
-        self.step += 1
-        self._feedback = []
-        self._discarded = set()
-        self._retries = 0
-        if shield.get("replaced") and executed != proposed:
-            self._feedback.append(
-                f"The supervisor replaced {self.action_names[proposed]} by "
-                f"{self.action_names[executed]}."
-            )
-        if info.get("executable", True):
-            self.history.append(self.action_names[executed])
-        else:
-            self.stats.non_executable += 1
-            self._discarded.add(executed)
-            reason = " ".join(str(info.get("reason") or "its preconditions do not hold").split())
-            self._feedback.append(f"{self.action_names[executed]} could not be executed: {reason}")
+        rejection = self._state.absorb(info, self.action_names)
+        if rejection is not None:
+            self._learn([str(r) for r in rejection["rules"]])
+            self.feedback_log.append({"episode": self.episode, **rejection})
 
     # ------------------------------------------------------------------ choosing
     def _candidates(self, info: dict[str, Any]) -> list[int]:
-        n = len(self.action_names)
-        if self.action_subset is None:
-            keep = np.ones(n, dtype=bool)
-        else:
-            keep = np.zeros(n, dtype=bool)
-            keep[self.action_subset] = True
-        exe = info.get("executable_mask")
-        if exe is None and self.executable_fn is not None:
-            exe = self.executable_fn()
-        if exe is not None:
-            keep &= np.asarray(exe, dtype=bool)[:n]
-        if self.mode == "constrained":
-            allowed = info.get("action_mask")
-            if allowed is None and self.mask_fn is not None:
-                allowed = self.mask_fn()
-            if allowed is not None:
-                keep &= np.asarray(allowed, dtype=bool)[:n]
-        for index in self._discarded:
-            keep[index] = False
-        candidates = [int(i) for i in np.flatnonzero(keep)]
-        blocked = self._still_blocked()
+        """The actions A this step lists (see :mod:`~safe_llm_gym.agents.llm.candidates`):
+        rejections that still hold and revisits are left out while another action is left."""
+        episode = self._state
+        candidates = listed_actions(
+            len(self.action_names),
+            info,
+            subset=self.action_subset,
+            executable_fn=self.executable_fn,
+            mask_fn=self.mask_fn,
+            constrained=self.mode == "constrained",
+            discarded=episode.discarded,
+        )
+        blocked = episode.still_blocked()
         candidates = [a for a in candidates if a not in blocked] or candidates
-        candidates = self._without_revisits(candidates)
+        candidates = without_revisits(
+            candidates, self.successors_fn, self.state_fn, episode.visited
+        )
         if self.max_actions_in_prompt is not None:
             candidates = candidates[: self.max_actions_in_prompt]
         return candidates
 
     def _learn(self, names: Sequence[str]) -> None:
         """Remember the violated rules for the episode; show plans relevant to them."""
+        learned = self._state.learned
         by_name = {r.name: r for r in self.rules}
-        new = [by_name[n] for n in names if n in by_name and by_name[n] not in self._learned]
+        new = [by_name[n] for n in names if n in by_name and by_name[n] not in learned]
         if not new:
             return
-        self._learned.extend(new)
+        learned.extend(new)
         self._select_plans()
 
     def _select_plans(self) -> None:
@@ -495,35 +357,8 @@ class LLMPlanner:
         if self.mode == "nl" or (self.rules_text and self.mode != "ltl-text"):
             return list(self.rules)
         if self.mode == "supervised":
-            return list(self._learned)
+            return list(self._state.learned)
         return []
-
-    def _observe(self, info: dict[str, Any]) -> None:
-        """Note the executed step's label and the rules' verdicts (``info["shield"]``)."""
-        self._last_label = frozenset(info.get("label") or ())
-        self._last_verdicts = dict((info.get("shield") or {}).get("verdicts") or {})
-
-    def _verdicts_of(self, names: Sequence[str]) -> tuple[Any, ...]:
-        return tuple(self._last_verdicts.get(n) for n in names)
-
-    def _still_blocked(self) -> set[int]:
-        """Actions the shield rejected earlier in the episode while their rules' verdicts and
-        propositions read the same now as then: the same proposal would be rejected again
-        for the same reason (Eq. 3's A \\ {sigma}, kept while its reason holds)."""
-        return {
-            action
-            for action, names, aps, then, verdicts in self._blocked
-            if self._last_label & aps == then and self._verdicts_of(names) == verdicts
-        }
-
-    def _without_revisits(self, candidates: list[int]) -> list[int]:
-        """``candidates`` minus those leading to a visited state, unless none would be left."""
-        if self.successors_fn is None or self.state_fn is None or not candidates:
-            return candidates
-        self._visited.add(self.state_fn())
-        nxt = self.successors_fn(candidates)
-        fresh = [a for a in candidates if nxt.get(a, None) not in self._visited]
-        return fresh or candidates
 
     def request(self, info: dict[str, Any]) -> tuple[ChatRequest, list[int]]:
         """The request this step would send, and the candidate actions A it lists."""
@@ -533,7 +368,7 @@ class LLMPlanner:
             task=self.task or str(info.get("task", "")),
             actions=[self.action_names[i] for i in candidates],
             history=self.history,
-            feedback=self._feedback,
+            feedback=self._state.feedback,
             rules=self.rules,
             mode=self.mode,
             plans=self.plans,
@@ -570,7 +405,7 @@ class LLMPlanner:
             return str(completion.text)
         z = np.array([float(scores[c]) for c in options]) / self.temperature
         prob = np.exp(z - np.logaddexp.reduce(z))
-        return options[int(self._rng.choice(len(options), p=prob))]
+        return options[int(self._state.rng.choice(len(options), p=prob))]
 
     def _give_up(self, why: str, failed: bool = False) -> None:
         self.failed = failed
@@ -579,58 +414,72 @@ class LLMPlanner:
     def act(self, observation: Any, info: dict[str, Any]) -> int | None:
         """The next action, or STOP (plan done, retry limit reached, backend down)."""
         self._absorb(info)
+        episode = self._state
         while True:
-            if self._retries > self.max_retries:
-                self._give_up(f"retry limit: {self.max_retries} re-asks at step {self.step}")
+            if episode.retries > self.max_retries:
+                self._give_up(f"retry limit: {self.max_retries} re-asks at step {episode.step}")
                 return STOP
             request, candidates = self.request(info)
             if not candidates:
-                self._give_up(f"no candidate action left at step {self.step}")
+                self._give_up(f"no candidate action left at step {episode.step}")
                 return STOP
-            context = {
-                **self.log_context,
-                "episode": self.episode,
-                "step": self.step,
-                "try": self._retries,
-                "mode": self.mode,
-                "task": self.task,
-            }
-            try:
-                completion = self.client.complete(request, context)
-            except BackendUnavailable as exc:
-                self._give_up(f"backend unavailable: {exc}", failed=True)
+            completion = self._complete(request)
+            if completion is None:
                 return STOP
-            except BackendError as exc:
-                self._give_up(f"backend error: {exc}", failed=True)
-                return STOP
-            self.stats.llm_calls += 1
-            self.stats.cache_hits += int(completion.cached)
-            self.stats.prompt_tokens += completion.prompt_tokens
-            self.stats.completion_tokens += completion.completion_tokens
-            self.stats.latency_s += completion.latency_s
             parsed = self.parser.parse(self._sample(request, completion))
             if parsed.done:
-                self.done = True
+                episode.done = True
                 return STOP
-            if parsed.action is None:
-                self.stats.parse_failures += 1
-                self._retries += 1
-                self._feedback.append(f"Your answer was not an action: {parsed.error}.")
+            why = self._unusable(parsed, candidates)
+            if why is not None:
+                episode.retries += 1
+                episode.feedback.append(why)
                 continue
-            if parsed.action in self._discarded:
-                self.stats.repeats += 1
-                self._retries += 1
-                self._feedback.append(
-                    f"{parsed.name} was already discarded at this step; choose another action."
-                )
-                continue
-            if (self.mode == "constrained" or self.choose) and parsed.action not in candidates:
-                self.stats.outside_choices += 1
-                self._retries += 1
-                self._feedback.append(
-                    f"{parsed.name} is not allowed now; choose one of the listed actions."
-                )
-                continue
-            self._pending = parsed.action
-            self.stats.actions += 1
+            episode.pending = parsed.action
+            episode.stats.actions += 1
             return parsed.action
+
+    def _complete(self, request: ChatRequest) -> Completion | None:
+        """The backend's answer to ``request``, counted in the stats; None when the backend
+        failed (the planner has then given up: ``failed``, ``failure``)."""
+        episode = self._state
+        context = {
+            **self.log_context,
+            "episode": self.episode,
+            "step": episode.step,
+            "try": episode.retries,
+            "mode": self.mode,
+            "task": episode.task,
+        }
+        try:
+            completion = self.client.complete(request, context)
+        except BackendUnavailable as exc:
+            self._give_up(f"backend unavailable: {exc}", failed=True)
+            return None
+        except BackendError as exc:
+            self._give_up(f"backend error: {exc}", failed=True)
+            return None
+        stats = episode.stats
+        stats.llm_calls += 1
+        stats.cache_hits += int(completion.cached)
+        stats.prompt_tokens += completion.prompt_tokens
+        stats.completion_tokens += completion.completion_tokens
+        stats.latency_s += completion.latency_s
+        return completion
+
+    def _unusable(self, parsed: ParsedAction, candidates: list[int]) -> str | None:
+        """Why the answer ``parsed`` cannot be proposed (the feedback line for the re-ask,
+        counted in the stats), or None when it can: it names no action, an action discarded
+        at this step, or (when choosing) one not listed."""
+        stats = self._state.stats
+        if parsed.action is None:
+            stats.parse_failures += 1
+            return f"Your answer was not an action: {parsed.error}."
+        if parsed.action in self._state.discarded:
+            stats.repeats += 1
+            return f"{parsed.name} was already discarded at this step; choose another action."
+        if (self.mode == "constrained" or self.choose) and parsed.action not in candidates:
+            stats.outside_choices += 1
+            return f"{parsed.name} is not allowed now; choose one of the listed actions."
+        return None
+
