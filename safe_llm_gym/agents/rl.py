@@ -78,8 +78,8 @@ class CostCallback(_callback_base()):  # type: ignore[misc]
 
     :param curve_path: CSV file the episode rows are appended to as training goes (optional).
 
-    Attributes: ``total_cost`` (violations over all of training), ``episodes`` (rows with
-    episode, timesteps, return, cost, length, success, total_cost).
+    As training goes, ``total_cost`` holds the violations so far and ``episodes`` the rows
+    (episode, timesteps, return, cost, length, success, total_cost).
     """
 
     def __init__(self, curve_path: str | Path | None = None) -> None:

@@ -337,7 +337,7 @@ class LLMPlanner:
             self.plans = []
             return
         known = self._stated_rules()
-        picked: list[tuple[str, tuple[str, ...]]] = []
+        picked: list[PlanExample] = []
         for rule in known:
             text = f"{rule.description} {' '.join(parse_aps(rule.formula))}"
             picked.extend(self.library.select(text, 2, seed=self.seed, with_rule=True))

@@ -105,6 +105,8 @@ class PromptTemplate:
     :param source: ``file:line`` it was loaded from (for error messages).
     """
 
+    # A deliberate repeat of shape: one field per template key of the YAML, with its default
+    # (`duplicates` pairs these lines, ``key: str = "..."``, by their shape alone).
     name: str
     source: str
     system: str
