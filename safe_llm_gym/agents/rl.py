@@ -34,6 +34,7 @@ import gymnasium as gym
 import numpy as np
 
 from safe_llm_gym.agents.policy import action_mask_of
+from safe_llm_gym.shield import MODES
 
 __all__ = [
     "ALGORITHMS",
@@ -47,7 +48,9 @@ __all__ = [
 ]
 
 ALGORITHMS = ("PPO", "DQN", "MaskablePPO")
-SHIELD_MODES = ("mask", "replace", "monitor", "feedback", "off")
+SHIELD_MODES = (*MODES, "off")
+"""The ``shield_mode`` values a SafeLLM env takes: the wrapper's :data:`~safe_llm_gym.shield.MODES`,
+or ``"off"`` (no shield)."""
 _CURVE_FIELDS = ("episode", "timesteps", "return", "cost", "length", "success", "total_cost")
 
 
