@@ -14,7 +14,8 @@ Contents:
   (``openai``, ``llama_cpp``, ``replay``), call log and cache;
 * :mod:`safe_llm_gym.agents.rl` -- SB3 training under the shield and the model adapter
   (imported on use: it needs stable-baselines3);
-* :mod:`safe_llm_gym.agents.search` -- the safe search planner.
+* :mod:`safe_llm_gym.agents.search` -- the safe search planner (its search over the world x
+  the rule monitors: :mod:`safe_llm_gym.agents.product_search`).
 
 Example:
     >>> "gemma-supervised" in list_agents()
