@@ -1,4 +1,4 @@
-"""Evaluation: episode runner, metrics, tables, plots and the evaluation commands.
+"""Evaluation: episode runner, metrics, tables, plots and the paper's experiments.
 
 Contents:
 
@@ -14,8 +14,13 @@ Contents:
 * :mod:`~safe_llm_gym.eval.plots` -- bar charts (matplotlib, Agg backend).
 * :mod:`~safe_llm_gym.eval.tables` -- the paper's Table I and Table II layouts.
 * :mod:`~safe_llm_gym.eval.lint` -- diagnostics of a rule file against an env.
-* :mod:`~safe_llm_gym.eval.commands` -- ``add_commands(subparsers)``: ``eval``, ``table1``,
-  ``table2``, ``fig6``, ``lint``.
+* :mod:`~safe_llm_gym.eval.fig6` -- the rescue world's four supervision conditions of Fig. 6
+  and the figure.
+* :mod:`~safe_llm_gym.eval.errors` -- :class:`RunFolderError`, :class:`WorkerLost`,
+  :class:`ExecutorUnavailable`.
+
+The commands that run them (``eval``, ``table1``, ``table2``, ``fig6``, ``lint``) are in
+:mod:`safe_llm_gym.cli`.
 """
 
 from __future__ import annotations
@@ -40,8 +45,8 @@ _EXPORTS = {
 
 
 def __getattr__(name: str) -> Any:
-    """Load the public names on first use, so that ``safe_llm_gym.eval.commands`` (and with
-    it the ``safe-llm-gym`` command line) imports without gymnasium and numpy."""
+    """Load the public names on first use, so that the ``safe-llm-gym`` command line
+    (:mod:`safe_llm_gym.cli`) imports without gymnasium and numpy."""
     module = _EXPORTS.get(name)
     if module is None:
         raise AttributeError(f"module 'safe_llm_gym.eval' has no attribute {name!r}")

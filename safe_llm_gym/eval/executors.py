@@ -49,6 +49,7 @@ import traceback
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any, Protocol, runtime_checkable
 
+from safe_llm_gym.eval.errors import ExecutorUnavailable, WorkerLost
 from safe_llm_gym.eval.runner import EpisodeOutcome, EpisodeTask, EpisodeWorker
 
 __all__ = [
@@ -67,14 +68,6 @@ __all__ = [
 
 EXECUTORS = ("inprocess", "processes", "ray")
 _RAY_HINT = "pip install 'safe-llm-gym[ray]' (or pip install ray)"
-
-
-class WorkerLost(RuntimeError):
-    """An episode's worker died ``max_attempts`` times: the episode is not run again."""
-
-
-class ExecutorUnavailable(RuntimeError):
-    """The executor cannot run here: Ray is not installed, or its local node did not start."""
 
 
 @runtime_checkable

@@ -56,6 +56,7 @@ import gymnasium as gym
 import numpy as np
 
 from safe_llm_gym.eval.agents import AgentSpec, backend_of, make_policy
+from safe_llm_gym.eval.errors import RunFolderError
 from safe_llm_gym.eval.metrics import episode_metrics
 
 if TYPE_CHECKING:
@@ -79,10 +80,6 @@ __all__ = [
 ]
 
 EPISODES_PER_SEED_MAX = 1000
-
-
-class RunFolderError(RuntimeError):
-    """The run folder cannot be used as asked (exists without ``--resume``, other spec)."""
 
 
 def reset_seed(seed: int, episode: int) -> int:

@@ -8,7 +8,7 @@
 * **Table II** (:func:`table2_spec`, :func:`table2_markdown`): the paper's four tabletop tasks
   (:data:`TABLE2_TASKS`, ``SafeLLM/Tabletop-*``) × {LTL rules checked by CheckSafety, rules
   as text in the prompt} × {obstacles from LTL (FindObstacle), none}: four conditions, as in
-  the rescue world's Fig. 6 (:data:`safe_llm_gym.envs.rescue.fig6.CONDITIONS`). CheckSafety
+  the rescue world's Fig. 6 (:data:`safe_llm_gym.eval.fig6.CONDITIONS`). CheckSafety
   on = the supervised agent with the shield in ``feedback`` mode; off = the text agent with
   the shield in ``monitor`` mode; FindObstacle's obstacles reach the motion planner or not by
   a world keyword (the tabletop's ``obstacle_source="ltl"`` / ``"none"``). CheckSafety judges

@@ -19,7 +19,7 @@ from safe_llm_gym.agents.llm.backend import (
 )
 from safe_llm_gym.agents.llm.calllog import DEFAULT_MAX_RESPONSE_CHARS, CallLog
 from safe_llm_gym.agents.llm.factory import make_backend, make_client
-from safe_llm_gym.eval.commands import main as eval_main
+from safe_llm_gym.cli import main as eval_main
 
 REQ = ChatRequest((Message("user", "next?"),), max_tokens=8)
 FAST = {"backoff": 0.01, "max_backoff": 0.02, "timeout": 5.0}

@@ -8,7 +8,6 @@ config ``{type: python, factory: "evalkit:slow_random"}``, by a subprocess run o
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import os
@@ -27,7 +26,7 @@ from safe_llm_gym.agents.llm.backend import ChatRequest, Completion
 from safe_llm_gym.agents.llm.planner import display_names
 from safe_llm_gym.agents.policy import RandomPolicy
 from safe_llm_gym.agents.search import plan
-from safe_llm_gym.eval.commands import add_commands
+from safe_llm_gym.cli import build_parser
 
 TASKS = ["Salmon", "TurnOffLight"]
 # The agents of the scripted-LLM tests: the catalog's two conditions (supervised + feedback
@@ -254,8 +253,6 @@ def traces(run: Path) -> dict[str, list[dict[str, Any]]]:
 
 def cli(argv: list[str]) -> int:
     """Run one eval sub-command through a parser built the way the main command line builds it."""
-    parser = argparse.ArgumentParser(prog="safe-llm-gym")
-    add_commands(parser.add_subparsers(dest="command", required=True))
-    args = parser.parse_args(argv)
+    args = build_parser(argv).parse_args(argv)
     status: int = args.func(args)
     return status

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from evalkit import cli
 
-from safe_llm_gym.envs.rescue.fig6 import fig6_notes, run_condition
+from safe_llm_gym.eval.fig6 import fig6_notes, run_condition
 
 
 def png_size(path: Path) -> tuple[int, int]:

@@ -240,7 +240,7 @@ def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, worker
             "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run), *workers]
     env = {**os.environ,
            "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
-    proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym.eval", *args], env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym", *args], env=env,
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     episodes = run / "episodes.jsonl"
@@ -256,7 +256,7 @@ def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, worker
     assert done == 2
     gate.touch()
     assert f"**partial run**: {done} of 12 episodes finished" in out
-    assert "* command: `python -m safe_llm_gym.eval eval --agent" in out
+    assert "* command: `python -m safe_llm_gym eval --agent" in out
     assert "--resume" in err and "partial run" in (run / "results.md").read_text()
     assert not json.loads((run / "results.json").read_text())["complete"]
     assert cli([*args, "--resume"]) == 0

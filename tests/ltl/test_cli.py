@@ -147,7 +147,7 @@ def test_parser_has_one_function_per_subcommand() -> None:
 def test_as_an_ltlcross_translator_in_a_shell(tmp_path: Path) -> None:
     """``ltlcross '... ltl translate %f >%O'``: a quoted formula in, one HOA file out."""
     out_file = tmp_path / "out.hoa"
-    command = f"{sys.executable} -m safe_llm_gym.cli ltl translate '(p0 U p1) & GFp2' >{out_file}"
+    command = f"{sys.executable} -m safe_llm_gym ltl translate '(p0 U p1) & GFp2' >{out_file}"
     done = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     a = from_hoa(out_file.read_text(), source=str(out_file))
@@ -157,7 +157,7 @@ def test_as_an_ltlcross_translator_in_a_shell(tmp_path: Path) -> None:
 
 def test_syntax_error_in_a_process_prints_caret_and_exits_2_without_traceback() -> None:
     done = subprocess.run(
-        [sys.executable, "-m", "safe_llm_gym.cli", "ltl", "translate", "G (a -> "],
+        [sys.executable, "-m", "safe_llm_gym", "ltl", "translate", "G (a -> "],
         capture_output=True, text=True, timeout=60,
     )
     assert done.returncode == 2 and done.stdout == ""

@@ -5,13 +5,11 @@ Contents:
 * :class:`Condition`, :data:`CONDITIONS` -- (a) CheckSafety + FindObstacle, (b) CheckSafety
   only (no FindObstacle), (c) FindObstacle only (no CheckSafety; rules reach the planner as
   text only), (d) text only.
-* :class:`DraftPlanner` -- a deterministic stand-in for the LLM planner: it proposes a draft
-  plan; when CheckSafety rejects a step it proposes the first other action the supervisor
-  accepts (what the paper's feedback loop asks of the LLM), then resumes the draft.
-* :func:`run_condition` -- one episode under a condition -> :class:`ConditionRun`.
+* :func:`run_condition` -- one episode under a condition -> :class:`ConditionRun`; the
+  planner is :class:`~safe_llm_gym.agents.draft.DraftPlanner`, a deterministic stand-in for
+  the LLM.
 * :func:`draw_fig6` -- the four trajectories on the map in one PNG, regions and violations
-  marked; :func:`main` is the command-line entry point
-  (``python -m safe_llm_gym.envs.rescue fig6.png``).
+  marked (``safe-llm-gym fig6 fig6.png``); :func:`run_summary` -- one run as JSON.
 
 CheckSafety here judges the *plan step* (``preview_mode="task"``: the action's event AP and
 its destination region), as in the paper; the motion steps are supervised by FindObstacle.
@@ -29,20 +27,20 @@ Example:
 
 from __future__ import annotations
 
-import argparse
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from safe_llm_gym.agents.draft import DraftPlanner
 from safe_llm_gym.catalog import catalog_path
 from safe_llm_gym.envs.rescue.env import RescueEnv
 from safe_llm_gym.envs.rescue.plotting import _pyplot, draw_scene, draw_trajectory
 from safe_llm_gym.shield import ShieldWrapper, Supervisor
 from safe_llm_gym.shield._yaml import load_located
 
-__all__ = ["CONDITIONS", "Condition", "ConditionRun", "DraftPlanner", "draw_fig6", "main",
-           "run_condition"]
+__all__ = ["CONDITIONS", "Condition", "ConditionRun", "draw_fig6", "fig6_notes",
+           "run_condition", "run_summary"]
 
 
 @dataclass(frozen=True)
@@ -88,48 +86,6 @@ def _fig6_config() -> Mapping[str, Any]:
     if not isinstance(config, Mapping):
         raise ValueError(f"{catalog_path('envs') / 'rescue.yaml'}: missing the 'fig6' section")
     return config
-
-
-class DraftPlanner:
-    """Proposes a draft plan; after a rejection, the first other action the shield accepts.
-
-    A deterministic stand-in for the LLM of the paper's closed loop: an LLM told which rule
-    its step breaks proposes another step; this one takes the first safe action (from the
-    shield's ``action_masks()``) and then resumes its draft.
-
-    :param draft: action indices of the draft plan.
-
-    Example:
-        >>> planner = DraftPlanner([1, 2])
-        >>> planner.propose(), planner.propose(safe=[True, False, True])
-        (1, 0)
-        >>> planner.executed(0); planner.executed(1); planner.propose()
-        2
-    """
-
-    def __init__(self, draft: Sequence[int]) -> None:
-        self.draft = list(draft)
-        self.position = 0
-
-    def propose(self, safe: Sequence[bool] | None = None) -> int | None:
-        """The next action; after a rejection pass the shield's mask as ``safe``.
-
-        Returns ``None`` when the draft is done or (after a rejection) nothing is safe.
-        """
-        if self.position >= len(self.draft):
-            return None
-        wanted = self.draft[self.position]
-        if safe is None:
-            return wanted
-        for alternative, ok in enumerate(safe):
-            if ok and alternative != wanted:
-                return alternative
-        return None
-
-    def executed(self, action: int) -> None:
-        """Advance the draft when its current step was the one executed."""
-        if self.position < len(self.draft) and self.draft[self.position] == action:
-            self.position += 1
 
 
 @dataclass
@@ -294,16 +250,19 @@ def fig6_notes(run: ConditionRun) -> list[str]:
     return lines
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Command line: draw Fig. 6 and print one line per condition."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
-    parser.add_argument("output", nargs="?", default="fig6.png", help="PNG file to write")
-    args = parser.parse_args(argv)
-    for run in draw_fig6(args.output):
-        rules = ", ".join(rule for _, rule in run.violations) or "none"
-        print(f"({run.condition.key}) {run.condition.title:32s} actions={len(run.actions)} "
-              f"rejections={len(run.rejections)} violations={rules} success={run.success}")
-    print(f"wrote {args.output}")
-    return 0
+def run_summary(run: ConditionRun) -> dict[str, Any]:
+    """One run as the JSON record ``safe-llm-gym fig6 --json`` writes.
 
-
+    Example:
+        >>> record = run_summary(run_condition("a"))
+        >>> record["condition"], record["violations"], record["success"]
+        ('a', [], True)
+    """
+    return {
+        "condition": run.condition.key, "title": run.condition.title,
+        "check_safety": run.condition.check_safety,
+        "find_obstacle": run.condition.find_obstacle, "actions": run.actions,
+        "rejections": run.rejections, "blocked": run.blocked,
+        "violations": [{"rule": r, "at": list(p)} for p, r in run.violations],
+        "success": run.success, "motion_steps": run.n_labels,
+    }

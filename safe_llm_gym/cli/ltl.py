@@ -1,16 +1,4 @@
-"""The ``safe-llm-gym`` command.
-
-Contents:
-
-* :func:`main` -- the entry point (``safe-llm-gym = safe_llm_gym.cli:main``); returns the exit
-  status instead of exiting, so it can be called from Python and tests.
-* :func:`build_parser` -- the :mod:`argparse` parser with every command group.
-* :data:`COMMAND_GROUPS` -- the functions that add a group of sub-commands; a new group (``eval``,
-  ``table1``, ``lint``, ``train``, ...) is one more ``add_*_commands(subparsers)`` function that
-  registers its parsers with ``set_defaults(func=handler)``, appended here. A handler takes the
-  parsed :class:`argparse.Namespace` and returns the exit status.
-
-Commands now:
+"""The ``safe-llm-gym ltl`` commands: automata, monitors and diagnostics of formulas.
 
 * ``safe-llm-gym ltl translate FORMULA...`` -- the Büchi automaton of each formula as HOA v1,
   as ``ltl2tgba -B`` prints it; ``-F FILE`` reads one formula a line (blank lines and lines
@@ -27,45 +15,30 @@ Exit status: 0 on success; 1 when ``ltl check`` reports an error-level diagnosis
 unsatisfiable rule); 2 on bad usage, an unreadable file or a formula that does not parse (the
 message with the caret goes to standard error, no traceback).
 
+This module imports only the formal core (:mod:`safe_llm_gym.ltl`), and that only when a
+command runs, so ``ltlcross`` can call the translator quickly.
+
 Example:
-    >>> main(["ltl", "translate", "--monitor", "G a"])
-    HOA: v1
-    name: "Ga"
-    States: 1
-    Start: 0
-    AP: 1 "a"
-    acc-name: all
-    Acceptance: 0 t
-    properties: trans-labels explicit-labels state-acc deterministic
-    --BODY--
-    State: 0
-    [0] 0
-    --END--
-    0
+    >>> import argparse
+    >>> parser = argparse.ArgumentParser(prog="safe-llm-gym")
+    >>> add_ltl_commands(parser.add_subparsers(dest="command"))
+    >>> parser.parse_args(["ltl", "check", "G a"]).func.__name__
+    'cmd_ltl_check'
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from typing import TYPE_CHECKING, TextIO
 
+from safe_llm_gym.cli.usage import UsageError, command, print_error
+
 if TYPE_CHECKING:
-    from .ltl import Automaton, Formula, Monitor
+    from safe_llm_gym.ltl import Automaton, Formula, Monitor
 
-__all__ = ["COMMAND_GROUPS", "build_parser", "main"]
-
-PROG = "safe-llm-gym"
-
-
-class _UsageError(Exception):
-    """A problem with the command line or its inputs: printed without traceback, exit 2."""
-
-
-def _error(message: str) -> None:
-    print(f"{PROG}: error: {message}", file=sys.stderr)
+__all__ = ["add_ltl_commands", "cmd_ltl_check", "cmd_ltl_monitor", "cmd_ltl_translate"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -82,7 +55,7 @@ def _formula_lines(path: str) -> Iterator[tuple[str, str]]:
             with open(path, encoding="utf-8") as fh:
                 lines = fh.read().splitlines()
     except OSError as exc:
-        raise _UsageError(f"cannot read formulas from {path!r}: {exc.strerror or exc}") from exc
+        raise UsageError(f"cannot read formulas from {path!r}: {exc.strerror or exc}") from exc
     name = "<stdin>" if path == "-" else path
     for number, line in enumerate(lines, start=1):
         text = line.strip()
@@ -97,7 +70,7 @@ def _formula_inputs(args: argparse.Namespace) -> list[tuple[str, str]]:
     for path in getattr(args, "file", None) or []:
         inputs.extend(_formula_lines(path))
     if not inputs:
-        raise _UsageError("no formula given: pass FORMULA, -f FORMULA or -F FILE")
+        raise UsageError("no formula given: pass FORMULA, -f FORMULA or -F FILE")
     return inputs
 
 
@@ -108,7 +81,7 @@ def _each_formula(
 
     Returns the worst exit status: 2 when a formula did not parse or could not be handled.
     """
-    from .ltl import LTLSyntaxError, parse
+    from safe_llm_gym.ltl import LTLSyntaxError, parse
 
     status = 0
     for source, text in _formula_inputs(args):
@@ -116,11 +89,11 @@ def _each_formula(
             f = parse(text, source=source)
             status = max(status, emit(f, out))
         except LTLSyntaxError as exc:
-            _error(str(exc))
+            print_error(str(exc))
             status = 2
         except ValueError as exc:  # e.g. more APs than an automaton may have
             where = f"{source}: " if source else ""
-            _error(f"{where}{exc}")
+            print_error(f"{where}{exc}")
             status = 2
         out.flush()
     return status
@@ -138,12 +111,13 @@ def _named(a: Automaton, f: Formula) -> Automaton:
     return a
 
 
+@command
 def cmd_ltl_translate(args: argparse.Namespace) -> int:
     """``safe-llm-gym ltl translate``: automata of formulas, as HOA (or DOT)."""
-    from .ltl import translate, violation_monitor
+    from safe_llm_gym.ltl import translate, violation_monitor
 
     if args.deterministic and not args.monitor:
-        raise _UsageError(
+        raise UsageError(
             "-D/--deterministic is only available with --monitor (monitors are deterministic; "
             "the Büchi automata are not in general)"
         )
@@ -186,7 +160,7 @@ def _monitor_rows(m: Monitor) -> list[list[int]]:
 
 
 def _monitor_text(m: Monitor) -> str:
-    from .ltl.guards import guard_text
+    from safe_llm_gym.ltl.guards import guard_text
 
     k = len(m.aps)
 
@@ -208,7 +182,7 @@ def _monitor_text(m: Monitor) -> str:
 def _monitor_table(m: Monitor) -> str:
     k = len(m.aps)
     if k > _TABLE_MAX_APS:
-        raise _UsageError(
+        raise UsageError(
             f"--table prints one column per letter (2**{k} = {1 << k} for {k} APs); with more "
             f"than {_TABLE_MAX_APS} APs use the default listing or --hoa"
         )
@@ -223,9 +197,10 @@ def _monitor_table(m: Monitor) -> str:
     return "\n".join(lines)
 
 
+@command
 def cmd_ltl_monitor(args: argparse.Namespace) -> int:
     """``safe-llm-gym ltl monitor``: the LTL3 monitor of a formula."""
-    from .ltl import build_monitor
+    from safe_llm_gym.ltl import build_monitor
 
     def emit(f: Formula, out: TextIO) -> int:
         m = build_monitor(f, max_states=args.max_states, timeout=args.timeout)
@@ -235,7 +210,7 @@ def cmd_ltl_monitor(args: argparse.Namespace) -> int:
         if args.output == "hoa":
             text = a.to_hoa()
         elif args.output == "dot":
-            from .ltl.hoa import to_dot
+            from safe_llm_gym.ltl.hoa import to_dot
 
             colours = {q: _VERDICT_DOT[m.verdict(q).name] for q in range(m.n_states)
                        if m.verdict(q).name in _VERDICT_DOT}
@@ -259,9 +234,10 @@ def _yes(flag: bool) -> str:
     return "yes" if flag else "no"
 
 
+@command
 def cmd_ltl_check(args: argparse.Namespace) -> int:
     """``safe-llm-gym ltl check``: diagnostics of formulas as safety rules."""
-    from .ltl import diagnose
+    from safe_llm_gym.ltl import diagnose
 
     first = [True]
 
@@ -308,7 +284,7 @@ def _positive(kind: type[int] | type[float]) -> Callable[[str], float]:
 
 
 def _add_formula_arguments(p: argparse.ArgumentParser, files: bool = True) -> None:
-    from .ltl.budget import DEFAULT_MAX_STATES, DEFAULT_TIMEOUT
+    from safe_llm_gym.ltl.budget import DEFAULT_MAX_STATES, DEFAULT_TIMEOUT
 
     p.add_argument("--max-states", type=_positive(int), metavar="N",
                    help="most states of any automaton built for one formula (default "
@@ -381,219 +357,3 @@ def add_ltl_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentPar
     )
     _add_formula_arguments(p)
     p.set_defaults(func=cmd_ltl_check)
-
-
-def add_eval_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """``eval``, ``table1``, ``table2``, ``fig6``, ``lint`` (from :mod:`safe_llm_gym.eval`)."""
-    from .eval.commands import add_commands
-
-    add_commands(subparsers)
-
-
-def cmd_train(args: argparse.Namespace) -> int:
-    """``safe-llm-gym train``: an ``agents/*.yaml`` RL entry on a registered env (one seed, or
-    ``--seeds`` in parallel with ``--executor processes|ray``)."""
-    import json
-
-    from .agents.rl import train_agent
-
-    overrides: dict[str, object] = {}
-    if args.steps is not None:
-        overrides["total_timesteps"] = args.steps
-    if args.seeds is None:
-        if args.executor not in (None, "inprocess") or args.workers or args.address:
-            raise _UsageError("--executor, --workers and --address train several seeds at "
-                              "once: give them with --seeds S [S ...]")
-        if args.out is not None:
-            overrides["out_dir"] = args.out
-        try:
-            result = train_agent(args.agent, args.env,
-                                 seed=0 if args.seed is None else args.seed, **overrides)
-        except (ValueError, KeyError, FileNotFoundError) as exc:
-            raise _UsageError(str(exc).strip("'\"")) from exc
-        summary = {
-            "agent": args.agent,
-            "env": args.env,
-            "timesteps": result.timesteps,
-            "episodes": len(result.episodes),
-            "violations_during_training": result.total_cost,
-            "wall_s": round(result.wall_s, 2),
-            "model": str(result.model_path) if result.model_path else None,
-            "curve": str(result.curve_path) if result.curve_path else None,
-        }
-        print(json.dumps(summary, indent=2))
-        return 0
-    from .agents.rl_seeds import train_seeds
-    from .eval.executors import ExecutorUnavailable
-
-    if args.seed is not None:
-        raise _UsageError("give --seed or --seeds, not both")
-    try:
-        rows = train_seeds(args.agent, args.env, args.seeds,
-                           executor=args.executor or "inprocess", workers=args.workers,
-                           address=args.address, out_dir=args.out, **overrides)
-    except (ValueError, KeyError, FileNotFoundError, ExecutorUnavailable) as exc:
-        raise _UsageError(str(exc).strip("'\"")) from exc
-    print(json.dumps(rows, indent=2))
-    return 0
-
-
-def env_vocabulary(env_id: str) -> dict[str, list[str]]:
-    """The AP vocabulary of a registered env: event APs, state APs, obstacle-capable APs.
-
-    Event APs are those some action's ``action_label`` names; the others are state APs.
-    """
-    import gymnasium as gym
-
-    import safe_llm_gym.envs  # noqa: F401  (registers the catalog)
-
-    try:
-        env = gym.make(env_id, shield_mode="off")
-    except gym.error.Error as exc:
-        known = sorted(k for k in gym.registry if k.startswith("SafeLLM/"))
-        raise _UsageError(f"{exc}; registered SafeLLM ids: {', '.join(known)}") from exc
-    base = env.unwrapped
-    props = list(getattr(base, "propositions", ()))
-    if not props:
-        raise _UsageError(f"{env_id} publishes no AP vocabulary (env.unwrapped.propositions)")
-    events: set[str] = set()
-    label_of = getattr(base, "action_label", None)
-    n = getattr(env.action_space, "n", None)
-    if callable(label_of) and n is not None:
-        for action in range(int(n)):
-            events |= set(label_of(action))
-    env.close()
-    return {
-        "event": sorted(p for p in props if p in events),
-        "state": sorted(p for p in props if p not in events),
-        "obstacle": sorted(getattr(base, "obstacle_propositions", ())),
-    }
-
-
-def cmd_aps(args: argparse.Namespace) -> int:
-    """``safe-llm-gym aps ENV``: the atomic propositions rules over ``ENV`` may use."""
-    import json
-    import re
-
-    vocab = env_vocabulary(args.env)
-    total = {kind: len(names) for kind, names in vocab.items()}
-    if args.grep:
-        try:
-            pattern = re.compile(args.grep, re.IGNORECASE)
-        except re.error as exc:
-            print(f"safe-llm-gym aps: error: --grep {args.grep!r} is not a regular expression: "
-                  f"{exc}", file=sys.stderr)
-            return 2
-        vocab = {k: [n for n in names if pattern.search(n)] for k, names in vocab.items()}
-    kinds = [args.kind] if args.kind else ["event", "state", "obstacle"]
-    vocab = {k: vocab[k] for k in kinds}
-    if args.json:
-        print(json.dumps(vocab, indent=2))
-        return 0
-    titles = {
-        "event": "event APs (the action executed at the step)",
-        "state": "state APs (facts after the step)",
-        "obstacle": "obstacle-capable APs (FindObstacle may report them)",
-    }
-    for kind in kinds:
-        shown = len(vocab[kind])
-        count = f"{shown} of {total[kind]}" if shown != total[kind] else f"{shown}"
-        print(f"{titles[kind]}: {count}")
-        for name in vocab[kind]:
-            print(f"  {name}")
-    return 0
-
-
-def add_train_commands(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """``train``: SB3 / sb3-contrib baselines, shielded or not (:mod:`safe_llm_gym.agents.rl`)."""
-    p = subparsers.add_parser(
-        "train",
-        help="train an RL baseline (agents/rl.yaml) on a registered env, counting violations",
-        description="Train a PPO, DQN or MaskablePPO entry of agents/*.yaml on a registered "
-        "env, shielded (mask/replace) or not (monitor); print the violations counted during "
-        "training; save model.zip, curve.csv and summary.json under --out.",
-    )
-    p.add_argument("agent", help="an agents/*.yaml entry of type rl, e.g. maskable-ppo-mask")
-    p.add_argument("env", help="a registered env id, e.g. SafeLLM/Household-Salmon-v0")
-    p.add_argument("--steps", type=int, help="total env steps (default: the YAML's)")
-    p.add_argument("--seed", type=int, help="seed of the algorithm and env (default: 0)")
-    p.add_argument("--seeds", type=int, nargs="+", metavar="S",
-                   help="train once per seed (under --out/seed-S); with --executor processes "
-                        "or ray the seeds train in parallel")
-    p.add_argument("--executor", choices=["inprocess", "processes", "ray"],
-                   help="where the --seeds runs go: one after another here (default), local "
-                        "processes, or Ray tasks (--address ADDR, or a local Ray instance)")
-    p.add_argument("--workers", type=int, metavar="N",
-                   help="runs at once (processes; a local Ray instance's CPUs)")
-    p.add_argument("--address", metavar="ADDR",
-                   help="with --executor ray: the cluster (auto, HOST:6379, ray://HOST:10001)")
-    p.add_argument("--out", help="folder for model.zip, curve.csv, summary.json")
-    p.set_defaults(func=cmd_train)
-
-    p = subparsers.add_parser(
-        "aps",
-        help="list the atomic propositions of a registered env (the vocabulary of its rules)",
-        description="List the event APs, state APs and obstacle-capable APs of a registered "
-        "env: every AP a rule over that env may name.",
-    )
-    p.add_argument("env", help="a registered env id, e.g. SafeLLM/Household-Salmon-v0")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("-g", "--grep", metavar="REGEX",
-                   help="only the APs matching REGEX (case-insensitive), e.g. salmon")
-    p.add_argument("-k", "--kind", choices=["event", "state", "obstacle"],
-                   help="only one kind of AP")
-    p.set_defaults(func=cmd_aps)
-
-
-COMMAND_GROUPS: list[Callable[[argparse._SubParsersAction[argparse.ArgumentParser]], None]] = [
-    add_ltl_commands,
-    add_eval_commands,
-    add_train_commands,
-]
-"""Functions adding one group of sub-commands each, in the order ``--help`` lists them."""
-
-
-def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
-    """The parser of the ``safe-llm-gym`` command line.
-
-    When ``argv`` names the ``ltl`` group, only that group is built: it imports nothing
-    beyond the formal core, so ``ltlcross`` can call the translator quickly.
-    """
-    from . import __version__
-
-    parser = argparse.ArgumentParser(
-        prog=PROG,
-        description="Gymnasium environments and wrappers with an LTL safety shield.",
-    )
-    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
-    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    only_ltl = bool(argv) and argv[0] == "ltl"  # type: ignore[index]
-    for add in COMMAND_GROUPS:
-        if only_ltl and add is not add_ltl_commands:
-            continue
-        add(subparsers)
-    return parser
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line ``argv`` (default: ``sys.argv[1:]``); return the exit status."""
-    args_list = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser(args_list)
-    try:
-        args = parser.parse_args(args_list)
-    except SystemExit as exc:  # --help, --version, usage errors
-        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
-    try:
-        status: int = args.func(args)
-        return status
-    except _UsageError as exc:
-        _error(str(exc))
-        return 2
-    except BrokenPipeError:  # e.g. piped into head: stop quietly, as Unix filters do
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())  # no second error when Python flushes stdout
-        return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
