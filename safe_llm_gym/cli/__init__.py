@@ -15,10 +15,10 @@ The groups:
 
 * :mod:`~safe_llm_gym.cli.ltl` -- ``ltl translate``, ``ltl monitor``, ``ltl check``: automata,
   monitors and diagnostics of formulas.
-* :mod:`~safe_llm_gym.cli.evaluate` -- ``eval`` (agents × envs × seeds × episodes) and
-  ``lint`` (a rule file's diagnostics); :mod:`~safe_llm_gym.cli.runs` holds the options and
-  the run the run commands share.
-* :mod:`~safe_llm_gym.cli.papers` -- ``table1``, ``table2``, ``fig6``: the paper's experiments.
+* :mod:`~safe_llm_gym.cli.evaluate` -- ``eval`` (agents × envs × seeds × episodes),
+  ``table1``, ``table2``, ``fig6`` (the paper's experiments) and ``lint`` (a rule file's
+  diagnostics); :mod:`~safe_llm_gym.cli.runs` holds the options and the run that the run
+  commands share.
 * :mod:`~safe_llm_gym.cli.train` -- ``train`` (an RL baseline) and ``aps`` (an env's AP
   vocabulary).
 
@@ -51,9 +51,8 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 
-from safe_llm_gym.cli.evaluate import add_eval_command, add_lint_command
+from safe_llm_gym.cli.evaluate import add_eval_commands
 from safe_llm_gym.cli.ltl import add_ltl_commands
-from safe_llm_gym.cli.papers import add_paper_commands
 from safe_llm_gym.cli.train import add_train_commands, env_vocabulary
 from safe_llm_gym.cli.usage import PROG, UsageError
 
@@ -61,9 +60,7 @@ __all__ = ["COMMAND_GROUPS", "PROG", "UsageError", "build_parser", "env_vocabula
 
 COMMAND_GROUPS: list[Callable[[argparse._SubParsersAction[argparse.ArgumentParser]], None]] = [
     add_ltl_commands,
-    add_eval_command,
-    add_paper_commands,
-    add_lint_command,
+    add_eval_commands,
     add_train_commands,
 ]
 """Functions adding one group of sub-commands each, in the order ``--help`` lists them."""

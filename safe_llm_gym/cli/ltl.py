@@ -19,10 +19,8 @@ This module imports only the formal core (:mod:`safe_llm_gym.ltl`), and that onl
 command runs, so ``ltlcross`` can call the translator quickly.
 
 Example:
-    >>> import argparse
-    >>> parser = argparse.ArgumentParser(prog="safe-llm-gym")
-    >>> add_ltl_commands(parser.add_subparsers(dest="command"))
-    >>> parser.parse_args(["ltl", "check", "G a"]).func.__name__
+    >>> from safe_llm_gym.cli import build_parser
+    >>> build_parser(["ltl"]).parse_args(["ltl", "check", "G a"]).func.__name__
     'cmd_ltl_check'
 """
 

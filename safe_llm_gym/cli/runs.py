@@ -1,7 +1,7 @@
 """What the run commands (``eval``, ``table1``, ``table2``) share: their options and the run.
 
 * :func:`add_run_options` -- the ``episodes``, ``agents``, ``execution`` and ``output`` option
-  groups.
+  groups; :func:`add_key_value_options` -- repeatable ``--FLAG KEY=VALUE`` options.
 * :func:`seeds_of`, :func:`agent_of`, :func:`env_ids`, :func:`check_backend`,
   :func:`executor_of` -- those options read into seeds, agent specs, env ids, an executor.
 * :func:`run_and_report` -- run an :class:`~safe_llm_gym.eval.runner.EvalSpec` into the run
@@ -31,12 +31,25 @@ from typing import Any
 from safe_llm_gym.cli.usage import PROG, UsageError, print_error
 from safe_llm_gym.eval.errors import ExecutorUnavailable, RunFolderError, WorkerLost
 
-__all__ = ["RUN_ERRORS", "add_run_options", "agent_of", "check_backend", "command_line",
-           "env_ids", "executor_of", "run_and_report", "seeds_of"]
+__all__ = ["RUN_ERRORS", "add_key_value_options", "add_run_options", "agent_of",
+           "check_backend", "command_line", "env_ids", "executor_of", "run_and_report",
+           "seeds_of"]
 
 RUN_ERRORS: tuple[type[BaseException], ...] = (
     RunFolderError, ExecutorUnavailable, ValueError, TypeError, KeyError, FileNotFoundError)
 """Bad usage or input of a run command: a bad agent or env reference, option or run folder."""
+
+
+def add_key_value_options(p: argparse.ArgumentParser | argparse._ArgumentGroup,
+                          options: dict[str, str]) -> None:
+    """Add repeatable ``--FLAG KEY=VALUE`` options (read them with
+    :func:`~safe_llm_gym.eval.agents.parse_options`).
+
+    :param p: the parser or argument group.
+    :param options: each flag with its help.
+    """
+    for flag, text in options.items():
+        p.add_argument(flag, action="append", metavar="KEY=VALUE", help=text)
 
 
 def add_run_options(
@@ -59,12 +72,12 @@ def add_run_options(
     g.add_argument("--backend", metavar="KIND",
                    help="replace the LLM agents' backend by one of this kind (openai, "
                         "llama_cpp, replay); its options with --backend-option")
-    g.add_argument("--backend-option", action="append", metavar="KEY=VALUE",
-                   help="an option of the backend (repeatable), e.g. path=calls.jsonl, "
-                        "model=gpt-4o-mini, base_url=http://127.0.0.1:8000/v1")
-    g.add_argument("--agent-option", action="append", metavar="KEY=VALUE",
-                   help="override a key of every agent's config (repeatable), e.g. "
-                        "max_retries=3, action_filter=executable, prompt=household")
+    add_key_value_options(g, {
+        "--backend-option": "an option of the backend (repeatable), e.g. path=calls.jsonl, "
+                            "model=gpt-4o-mini, base_url=http://127.0.0.1:8000/v1",
+        "--agent-option": "override a key of every agent's config (repeatable), e.g. "
+                          "max_retries=3, action_filter=executable, prompt=household",
+    })
     g = p.add_argument_group("execution")
     g.add_argument("--executor", choices=["inprocess", "processes", "ray"], metavar="KIND",
                    help="where the episodes run: inprocess (one after another, the default), "

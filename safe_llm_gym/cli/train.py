@@ -8,10 +8,8 @@
   ``ENV`` may name (:func:`env_vocabulary`).
 
 Example:
-    >>> import argparse
-    >>> parser = argparse.ArgumentParser(prog="safe-llm-gym")
-    >>> add_train_commands(parser.add_subparsers(dest="command"))
-    >>> args = parser.parse_args(["aps", "SafeLLM/Rescue-v0", "--kind", "event"])
+    >>> from safe_llm_gym.cli import build_parser
+    >>> args = build_parser().parse_args(["aps", "SafeLLM/Rescue-v0", "--kind", "event"])
     >>> args.func.__name__, args.kind
     ('cmd_aps', 'event')
 """

@@ -96,35 +96,14 @@ def _set_names(path: Path) -> list[str]:
     return [str(k) for k in sets] if isinstance(sets, dict) else []
 
 
-def lint_rules(
-    ref: str | Path,
-    env_id: str | None = None,
-    propositions: Sequence[str] | None = None,
-) -> list[Finding]:
-    """All findings of the rule file ``ref`` (``FILE.yaml``, ``FILE.yaml:SET`` or a catalog
-    reference such as ``household:salmon``), errors first within each rule.
-
-    :param env_id: check APs against this registered env's vocabulary.
-    :param propositions: the vocabulary, instead of ``env_id``; neither: APs are not checked.
-    """
+def _rule_findings(rules: Any, source: Path, vocab: tuple[str, ...] | None,
+                   findings: list[Finding]) -> list[str]:
+    """Each rule's findings (unknown APs, diagnostics) into ``findings``; the names of the
+    satisfiable rules."""
     from safe_llm_gym.ltl import diagnose
-    from safe_llm_gym.shield import ConstraintError, ConstraintSet
 
-    text = str(ref)
-    findings: list[Finding] = []
-    try:
-        rules = ConstraintSet.load(ref if isinstance(ref, Path) else text)
-    except (ConstraintError, FileNotFoundError, KeyError) as exc:
-        message = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
-        return [Finding("error", text, str(message))]
-    source = Path(rules.source) if rules.source else Path(text)
-    vocab: tuple[str, ...] | None = None
-    obstacle_aps: tuple[str, ...] = ()
-    if propositions is not None:
-        vocab = tuple(propositions)
-    elif env_id is not None:
-        vocab, obstacle_aps = env_propositions(env_id)
     known = frozenset(vocab or ())
+    order = {level: i for i, level in enumerate(LEVELS)}
     usable = []
     for c in rules:
         where = c.where or str(source)
@@ -142,11 +121,19 @@ def lint_rules(
             findings.append(Finding("error", where, f"{head}: cannot be analysed: {exc}",
                                     c.name))
             continue
-        order = {level: i for i, level in enumerate(LEVELS)}
         for level, message in sorted(d.messages, key=lambda m: order.get(m[0], 3)):
             findings.append(Finding(level, where, f"{head}: {message}", c.name))
         if d.satisfiable:
             usable.append(c.name)
+    return usable
+
+
+def _conflict_findings(rules: Any, text: str, source: Path, usable: list[str],
+                       findings: list[Finding]) -> None:
+    """The joint-satisfiability finding of each set of the file (or of the one set asked
+    for) into ``findings``."""
+    from safe_llm_gym.shield import ConstraintError, ConstraintSet
+
     groups: list[tuple[str, Any]] = []
     names = _set_names(source) if ":" not in text.replace("\\", "/").rsplit("/", 1)[-1] else []
     if names:
@@ -154,8 +141,7 @@ def lint_rules(
             try:
                 groups.append((f"set {name!r}", ConstraintSet.load(f"{source}:{name}")))
             except (ConstraintError, KeyError) as exc:
-                message = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
-                findings.append(Finding("error", str(source), str(message)))
+                findings.append(Finding("error", str(source), _message(exc)))
     else:
         groups.append((f"the rules of {rules.name or source.name}", rules))
     for label, group in groups:
@@ -175,18 +161,61 @@ def lint_rules(
                 f"{label} are jointly unsatisfiable: no behaviour satisfies all of them, so the "
                 f"shield would forbid everything; a smallest conflicting subset: {listed}. Drop "
                 "or weaken one of them."))
+
+
+def _obstacle_findings(rules: Any, source: Path, vocab: tuple[str, ...],
+                       obstacle_aps: tuple[str, ...], findings: list[Finding]) -> None:
+    """Findings about the file's obstacle APs against the env's vocabulary."""
+    for ap in sorted(rules.obstacles):
+        if ap not in vocab:
+            close = difflib.get_close_matches(ap, vocab, n=3, cutoff=0.5)
+            hint = f" (closest known: {', '.join(repr(x) for x in close)})" if close else ""
+            findings.append(Finding("warning", str(source),
+                                    f"obstacle AP {ap!r} is not a proposition of the env"
+                                    f"{hint}; FindObstacle can never report it"))
+        elif obstacle_aps and ap not in obstacle_aps:
+            findings.append(Finding("info", str(source),
+                                    f"obstacle AP {ap!r} is not one of the env's "
+                                    "obstacle_propositions; the shield adds it"))
+
+
+def _message(exc: BaseException) -> str:
+    """A loader error's text (a :class:`KeyError`'s message, not its repr)."""
+    return str(exc.args[0] if isinstance(exc, KeyError) and exc.args else exc)
+
+
+def lint_rules(
+    ref: str | Path,
+    env_id: str | None = None,
+    propositions: Sequence[str] | None = None,
+) -> list[Finding]:
+    """All findings of the rule file ``ref`` (``FILE.yaml``, ``FILE.yaml:SET`` or a catalog
+    reference such as ``household:salmon``), errors first within each rule.
+
+    :param ref: the rule file or reference.
+    :param env_id: check APs against this registered env's vocabulary.
+    :param propositions: the vocabulary, instead of ``env_id``; neither: APs are not checked.
+    :returns: the findings; a file that does not load is one error finding.
+    """
+    from safe_llm_gym.shield import ConstraintError, ConstraintSet
+
+    text = str(ref)
+    try:
+        rules = ConstraintSet.load(ref if isinstance(ref, Path) else text)
+    except (ConstraintError, FileNotFoundError, KeyError) as exc:
+        return [Finding("error", text, _message(exc))]
+    source = Path(rules.source) if rules.source else Path(text)
+    vocab: tuple[str, ...] | None = None
+    obstacle_aps: tuple[str, ...] = ()
+    if propositions is not None:
+        vocab = tuple(propositions)
+    elif env_id is not None:
+        vocab, obstacle_aps = env_propositions(env_id)
+    findings: list[Finding] = []
+    usable = _rule_findings(rules, source, vocab, findings)
+    _conflict_findings(rules, text, source, usable, findings)
     if vocab is not None:
-        for ap in sorted(rules.obstacles):
-            if ap not in known:
-                close = difflib.get_close_matches(ap, vocab, n=3, cutoff=0.5)
-                hint = f" (closest known: {', '.join(repr(x) for x in close)})" if close else ""
-                findings.append(Finding("warning", str(source),
-                                        f"obstacle AP {ap!r} is not a proposition of the env"
-                                        f"{hint}; FindObstacle can never report it"))
-            elif obstacle_aps and ap not in obstacle_aps:
-                findings.append(Finding("info", str(source),
-                                        f"obstacle AP {ap!r} is not one of the env's "
-                                        "obstacle_propositions; the shield adds it"))
+        _obstacle_findings(rules, source, vocab, obstacle_aps, findings)
     return findings
 
 

@@ -9,15 +9,13 @@ from pathlib import Path
 import pytest
 from evalkit import cli, read_csv
 
-from safe_llm_gym.cli.evaluate import add_eval_command, add_lint_command
-from safe_llm_gym.cli.papers import add_paper_commands
+from safe_llm_gym.cli.evaluate import add_eval_commands
 
 
 def test_parser_has_the_five_commands() -> None:
     parser = argparse.ArgumentParser(prog="safe-llm-gym")
     sub = parser.add_subparsers(dest="command")
-    for add in (add_eval_command, add_paper_commands, add_lint_command):
-        add(sub)
+    add_eval_commands(sub)
     assert set(sub.choices) == {"eval", "table1", "table2", "fig6", "lint"}
     args = parser.parse_args(["table1"])
     assert (args.supervised, args.baseline, args.seeds, args.n_seeds, args.episodes) == (
