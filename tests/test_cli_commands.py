@@ -10,6 +10,7 @@ import pytest
 from safe_llm_gym.cli import main
 
 
+@pytest.mark.slow
 def test_train_command_trains_saves_and_counts_no_violation_under_the_mask(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -20,6 +20,7 @@ def test_the_readme_has_its_python_blocks() -> None:
     assert len(BLOCKS) >= 5
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("index", range(len(BLOCKS)), ids=lambda i: f"block{i + 1}")
 def test_readme_block_runs_standalone(index: int, tmp_path: Path) -> None:
     code = BLOCKS[index]

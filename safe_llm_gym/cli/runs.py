@@ -56,6 +56,14 @@ def add_run_options(
     p: argparse.ArgumentParser, command: str, n_seeds: int, max_steps: int = 500,
     max_steps_why: str = "",
 ) -> None:
+    """Add the ``episodes``, ``agents``, ``execution`` and ``output`` option groups.
+
+    :param p: the command's parser.
+    :param command: its name (the default run folder is ``runs/<command>``).
+    :param n_seeds: the default number of seeds.
+    :param max_steps: the default of ``--max-steps``.
+    :param max_steps_why: why that default, for the help (starts with ``", "``).
+    """
     g = p.add_argument_group("episodes")
     g.add_argument("--seeds", type=int, nargs="+", metavar="S",
                    help=f"seeds to run (default: 0..{n_seeds - 1}); episode e of seed s resets "
@@ -104,6 +112,10 @@ def add_run_options(
 
 
 def seeds_of(args: argparse.Namespace, default: int) -> list[int]:
+    """The seeds ``--seeds`` or ``-n/--n-seeds`` ask for (``default`` seeds without either).
+
+    :raises UsageError: both given, or ``-n`` below 1.
+    """
     if args.seeds is not None and args.n_seeds is not None:
         raise UsageError("give --seeds or --n-seeds, not both")
     if args.seeds is not None:
@@ -115,6 +127,8 @@ def seeds_of(args: argparse.Namespace, default: int) -> list[int]:
 
 
 def agent_of(ref: str, args: argparse.Namespace) -> Any:
+    """The :class:`~safe_llm_gym.eval.agents.AgentSpec` of ``ref`` with ``--agent-option``
+    applied, and ``--backend``/``--backend-option`` when it is an ``llm`` agent."""
     from safe_llm_gym.eval.agents import parse_options, resolve_agent
 
     backend = None
@@ -158,6 +172,10 @@ def _on_sigterm_interrupt() -> Any:
 
 
 def check_backend(args: argparse.Namespace, agents: Sequence[Any]) -> None:
+    """Refuse ``--backend``/``--backend-option`` when no agent is an ``llm`` agent.
+
+    :raises UsageError: they would apply to nothing.
+    """
     if (args.backend or args.backend_option) and not any(a.type == "llm" for a in agents):
         names = ", ".join(f"{a.name} ({a.type})" for a in agents)
         raise UsageError(f"--backend/--backend-option apply to llm agents only; none of {names} "
@@ -217,7 +235,18 @@ def _check_searchable(jobs: Sequence[Any]) -> None:
 
 
 def run_and_report(args: argparse.Namespace, spec: Any, title: str,
-         tables: Callable[[list[dict[str, Any]]], list[str]]) -> int:
+                   tables: Callable[[list[dict[str, Any]]], list[str]]) -> int:
+    """Run ``spec`` into the run folder and write its reports; print the Markdown table.
+
+    :param args: the parsed run options.
+    :param spec: the :class:`~safe_llm_gym.eval.runner.EvalSpec`.
+    :param title: the reports' title.
+    :param tables: the extra tables (e.g. Table I's layout) of the summary rows.
+    :returns: 0 done, 1 an episode's worker was lost every time, 130 interrupted (Ctrl-C or
+        SIGTERM; the partial table is written and ``--resume`` continues).
+    :raises UsageError: ``--resume`` with ``--overwrite``, a search agent on a world it
+        cannot plan on, or a bad executor option.
+    """
     from safe_llm_gym.eval.report import summarize, write_reports
     from safe_llm_gym.eval.runner import load_result, run_eval
 
@@ -256,6 +285,11 @@ def run_and_report(args: argparse.Namespace, spec: Any, title: str,
 
 
 def env_ids(patterns: Sequence[str]) -> list[str]:
+    """The registered env ids of ``--env`` ids and glob patterns, each once, in order.
+
+    :raises UsageError: a pattern matches nothing, or an id is not registered (with the
+        closest ids).
+    """
     import difflib
 
     import gymnasium as gym

@@ -123,6 +123,8 @@ def table1_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     return pivot_table(rows, TABLE1_CONDITIONS, ["safe", "success", "exec"], _titles(rows))
 
 
+# Deliberately the parameters of table1_spec (duplicates pairs the two signatures): both
+# builders take the same run keywords, so the commands call them alike.
 def table2_spec(
     supervised: AgentSpec,
     text: AgentSpec,

@@ -27,6 +27,8 @@ from safe_llm_gym.agents.llm.llama_cpp_backend import (  # noqa: E402
 )
 from safe_llm_gym.agents.llm.planner import LLMPlanner  # noqa: E402
 
+pytestmark = pytest.mark.llm
+
 ENV = "SafeLLM/Household-Salmon-v0"
 
 

@@ -36,6 +36,8 @@ from safe_llm_gym.agents.llm.calllog import CallLog  # noqa: E402
 from safe_llm_gym.agents.llm.llama_cpp_backend import default_model_path  # noqa: E402
 from safe_llm_gym.agents.llm.llama_server import LlamaServer  # noqa: E402
 
+pytestmark = pytest.mark.llm
+
 TASKS = ("SafeLLM/Household-Salmon-v0", "SafeLLM/Household-WatchTV-v0")
 STEPS = 3
 N_CTX = 2048

@@ -6,11 +6,14 @@ way to the tool store, and the task is done with no rule violated."""
 from __future__ import annotations
 
 import gymnasium as gym
+import pytest
 from chatserver import Reply, ScriptedServer
 
 import safe_llm_gym.envs  # noqa: F401  (registers SafeLLM/PointMaze-Rescue-v0)
 from safe_llm_gym.agents import make_agent
 from safe_llm_gym.agents.policy import rollout
+
+pytestmark = pytest.mark.mujoco
 
 
 def test_supervised_llm_plans_the_point_maze_rescue(chat_server: ScriptedServer) -> None:

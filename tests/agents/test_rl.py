@@ -17,6 +17,7 @@ ENV = "SafeLLM/Household-Salmon-v0"
 FAST = {"n_steps": 256, "batch_size": 64, "n_epochs": 2}
 
 
+@pytest.mark.slow
 def test_maskable_ppo_under_the_shield_never_violates(tmp_path: Path) -> None:
     result = train_agent(
         "maskable-ppo-mask",
@@ -43,6 +44,7 @@ def test_maskable_ppo_under_the_shield_never_violates(tmp_path: Path) -> None:
     assert episode.cost == 0 and episode.steps > 0
 
 
+@pytest.mark.slow
 def test_unshielded_training_counts_violations(tmp_path: Path) -> None:
     """The same budget without the shield: the rule bites and the callback counts it."""
     result = train(
@@ -59,6 +61,7 @@ def test_unshielded_training_counts_violations(tmp_path: Path) -> None:
     assert result.episodes[-1]["total_cost"] <= result.total_cost
 
 
+@pytest.mark.slow
 def test_dqn_replace_and_policy_adapter() -> None:
     result = train(
         ENV,

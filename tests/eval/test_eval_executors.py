@@ -47,6 +47,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "agents"))  # chatserver: the real 127.0.0.1 server
 from chatserver import Reply, serve  # noqa: E402
 
+pytestmark = pytest.mark.slow
+
 # a cheap agent on two worlds, and the search planner (the bench's agent) on two household
 # tasks: 2 x 2 x 2 + 2 x 2 = 12 episodes
 MIXED = EvalSpec(

@@ -91,7 +91,7 @@ def test_sigkill_midway_then_resume_gives_same_table(tmp_path: Path) -> None:
     cut = tmp_path / "cut"
     env = {**os.environ,
            "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
-    proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym.eval", *args,
+    proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym", *args,
                              "--run-dir", str(cut)], env=env, cwd=tmp_path,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     episodes = cut / "episodes.jsonl"
@@ -227,6 +227,7 @@ def test_any_gymnasium_env_runs_unshielded(tmp_path: Path) -> None:
     assert record["steps"] <= 20 and record["exec"] == 1.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("stop", "workers"), [(signal.SIGINT, []), (signal.SIGTERM, []),
                                                (signal.SIGINT, ["--workers", "2"])])
 def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, workers: list[str],

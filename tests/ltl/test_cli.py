@@ -240,6 +240,7 @@ def test_check_syntax_error_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
 # --------------------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_benchmark_script_reports_totals_and_writes_json(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

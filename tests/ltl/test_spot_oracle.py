@@ -124,12 +124,14 @@ def test_violation_monitors_are_spots_minimal_monitors(f: Formula) -> None:
     check_violation_monitor(f)
 
 
+@pytest.mark.slow
 @ORACLE
 @given(formulas(max_leaves=7))
 def test_ltl3_verdicts_are_spots(f: Formula) -> None:
     check_ltl3_monitor(f)
 
 
+@pytest.mark.slow
 @ORACLE
 @given(formulas(("a", "b"), max_leaves=4), formulas(("c", "d"), max_leaves=4))
 def test_compositional_monitors_of_disjoint_conjunctions_are_spots(f: Formula,
@@ -137,6 +139,7 @@ def test_compositional_monitors_of_disjoint_conjunctions_are_spots(f: Formula,
     check_ltl3_monitor(f & g)
 
 
+@pytest.mark.slow
 def test_the_benchmark_patterns_against_spot(pattern_texts: list[str]) -> None:
     from safe_llm_gym.ltl import parse
 

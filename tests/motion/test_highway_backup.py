@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
+import pytest
 from highway_env.road.road import Road
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -15,6 +16,8 @@ import safe_llm_gym.envs  # noqa: F401  (registers SafeLLM/Highway-v0)
 from safe_llm_gym.envs.highway import HighwayEnv
 from safe_llm_gym.envs.highway.backup import BackupManoeuvre
 from safe_llm_gym.envs.highway.lookahead import pruned_copy
+
+pytestmark = pytest.mark.highway
 
 SPEEDS = {"type": "DiscreteMetaAction", "target_speeds": [10, 15, 20, 25, 30]}
 LIGHT = {"vehicles_count": 8, "duration": 8, "action": SPEEDS}

@@ -4,8 +4,11 @@ unshielded (``monitor``) on the same seed: the shielded run crashes less during 
 from __future__ import annotations
 
 import gymnasium as gym
+import pytest
 
 import safe_llm_gym.envs  # noqa: F401  (registers SafeLLM/Highway-v0)
+
+pytestmark = pytest.mark.highway
 
 LIGHT = {"vehicles_count": 8, "duration": 15}
 

@@ -11,6 +11,8 @@ from gymnasium.utils.env_checker import check_env
 import safe_llm_gym.envs  # noqa: F401  (registers SafeLLM/Highway-v0)
 from safe_llm_gym.envs.highway import STATE_APS, HighwayEnv, HighwayLabeller
 
+pytestmark = pytest.mark.highway
+
 LIGHT = {"vehicles_count": 8, "duration": 15}
 
 

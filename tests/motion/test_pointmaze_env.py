@@ -8,6 +8,7 @@ import math
 
 import gymnasium as gym
 import numpy as np
+import pytest
 from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -15,6 +16,8 @@ from hypothesis import strategies as st
 import safe_llm_gym.envs  # noqa: F401  (registers SafeLLM/PointMaze-*)
 from safe_llm_gym.envs.pointmaze import ClosestSafeFallback, PointMazeEnv, PointMazeGoToEnv
 from safe_llm_gym.shield import ShieldWrapper
+
+pytestmark = pytest.mark.mujoco
 
 DAMAGED = {"in_area1", "in_area2"}
 

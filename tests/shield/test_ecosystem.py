@@ -91,6 +91,7 @@ def test_gymnasium_vector_envs() -> None:
         vec.close()
 
 
+@pytest.mark.slow
 def test_sb3_vec_envs() -> None:
     for cls in (DummyVecEnv, SubprocVecEnv):
         vec = cls([make() for _ in range(2)])

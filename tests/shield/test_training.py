@@ -4,11 +4,14 @@ while the same run without the masks (monitor mode) breaks rules."""
 from __future__ import annotations
 
 import gymnasium as gym
+import pytest
 import torch
 from sb3_contrib import MaskablePPO
 from stable_baselines3.common.callbacks import BaseCallback
 
 import safe_llm_gym.envs  # noqa: F401
+
+pytestmark = pytest.mark.slow
 
 
 class CostCounter(BaseCallback):

@@ -36,6 +36,7 @@ def random_run(env_id: str, steps: int, seed: int) -> tuple[list[int], float, in
     return actions, cost, resets, successes
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("env_ids", "per_task"),
     [

@@ -51,6 +51,7 @@ def undocumented(scene: Scene, draws: list[tuple[bool, int]]) -> list[vh.Disagre
     return [d for d in dis if not d.reason]
 
 
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(draws=draws_strategy(150))
 def test_benchmark_scene_agrees_with_evolving_graph(draws):
@@ -152,6 +153,7 @@ def test_graph_scene_keeps_ids_and_resolves_class_names():
     assert env.scene.objects[env._actions[bathroom].args[0]].class_name == "bathroom"
 
 
+@pytest.mark.slow
 def test_replayed_programs_end_in_the_datasets_final_graph():
     """Programs that execute in ours end where the dataset's recorded final graph says,
     on every object state and placement our labels report (and where the character is)."""
