@@ -26,6 +26,7 @@ def _write_many(path: str, writer: int) -> None:
         log.write({"writer": writer, "i": i, "text": chr(ord("a") + writer) * PAYLOAD})
 
 
+@pytest.mark.slow
 def test_concurrent_writers_never_interleave_lines(tmp_path: Path) -> None:
     path = tmp_path / "calls.jsonl"
     context = multiprocessing.get_context("spawn")

@@ -48,6 +48,7 @@ def test_llm_agent_from_catalog(chat_server: ScriptedServer, tmp_path: Path) -> 
     assert len(chat_server.requests) == asked
 
 
+@pytest.mark.slow
 def test_random_and_rl_agents(tmp_path: Path) -> None:
     env = gym.make(ENV, shield_mode="mask")
     agent = make_agent("random-mask", env, seed=0)

@@ -87,6 +87,7 @@ def test_shipped_plans_reach_their_goal_and_keep_their_rule(example: PlanExample
         assert result.plan is not None and len(result.plan) == len(example.plan)
 
 
+@pytest.mark.slow
 def test_rebuilding_part_of_the_library_gives_the_shipped_plans() -> None:
     """The shipped file is what the builder writes (checked on three task families)."""
     families = ("sit", "open", "switch_on")

@@ -89,6 +89,7 @@ def test_rule_matters_shortest_rule_blind_plan_violates_it(task):
     assert len(safe.plan) > len(blind.plan)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("task", "blind"), [("TurnOffLight", False), ("BrushTeeth", True)])
 def test_relevance_pruning_matches_full_search(task, blind):
     # the full search over all 746 actions is slow, so only the short tasks are cross-checked
