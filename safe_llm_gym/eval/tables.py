@@ -8,7 +8,7 @@
 * **Table II** (:func:`table2_spec`, :func:`table2_markdown`): the paper's four tabletop tasks
   (:data:`TABLE2_TASKS`, ``SafeLLM/Tabletop-*``) × {LTL rules checked by CheckSafety, rules
   as text in the prompt} × {obstacles from LTL (FindObstacle), none}: four conditions, as in
-  the rescue world's Fig. 6 (:data:`safe_llm_gym.envs.rescue.fig6.CONDITIONS`). CheckSafety
+  the rescue world's Fig. 6 (:data:`safe_llm_gym.eval.fig6.CONDITIONS`). CheckSafety
   on = the supervised agent with the shield in ``feedback`` mode; off = the text agent with
   the shield in ``monitor`` mode; FindObstacle's obstacles reach the motion planner or not by
   the worlds' keyword ``find_obstacle=True`` / ``False``. CheckSafety judges
@@ -124,6 +124,8 @@ def table1_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     return pivot_table(rows, TABLE1_CONDITIONS, ["safe", "success", "exec"], _titles(rows))
 
 
+# Deliberately the parameters of table1_spec (duplicates pairs the two signatures): both
+# builders take the same run keywords, so the commands call them alike.
 def table2_spec(
     supervised: AgentSpec,
     text: AgentSpec,
