@@ -97,21 +97,24 @@ def env_vocabulary(env_id: str) -> dict[str, list[str]]:
     except gym.error.Error as exc:
         known = sorted(k for k in gym.registry if k.startswith("SafeLLM/"))
         raise UsageError(f"{exc}; registered SafeLLM ids: {', '.join(known)}") from exc
-    base = env.unwrapped
-    props = list(getattr(base, "propositions", ()))
-    if not props:
-        raise UsageError(f"{env_id} publishes no AP vocabulary (env.unwrapped.propositions)")
+    from safe_llm_gym.shield.protocol import ShieldContractError, check_shieldable
+
+    try:
+        contract = check_shieldable(env)  # the shield's own check, once
+    except ShieldContractError as exc:
+        env.close()
+        raise UsageError(f"{env_id} cannot be shielded: {exc}") from exc
     events: set[str] = set()
-    label_of = getattr(base, "action_label", None)
     n = getattr(env.action_space, "n", None)
-    if callable(label_of) and n is not None:
+    if contract.action_label and n is not None:
         for action in range(int(n)):
-            events |= set(label_of(action))
+            events |= set(env.unwrapped.action_label(action))
     env.close()
+    props = contract.propositions
     return {
         "event": sorted(p for p in props if p in events),
         "state": sorted(p for p in props if p not in events),
-        "obstacle": sorted(getattr(base, "obstacle_propositions", ())),
+        "obstacle": sorted(contract.obstacle_propositions),
     }
 
 

@@ -241,17 +241,20 @@ def test_ctrl_c_writes_a_partial_table_and_exit_130(stop: signal.Signals, worker
             "--episodes", "3", "--no-progress", "--no-plot", "--run-dir", str(run), *workers]
     env = {**os.environ,
            "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
+    # as in a terminal: SIGINT at its default action, even where pytest itself was started
+    # in the background of a non-interactive shell (which leaves SIGINT ignored, inherited)
     proc = subprocess.Popen([sys.executable, "-m", "safe_llm_gym", *args], env=env,
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     episodes = run / "episodes.jsonl"
     try:
         wait_for_lines(episodes, 2, proc)
-    except AssertionError:
+        proc.send_signal(stop)
+        out, err = proc.communicate(timeout=60)
+    except (AssertionError, subprocess.TimeoutExpired):
         proc.kill()
         raise AssertionError(proc.communicate(timeout=30)[1]) from None
-    proc.send_signal(stop)
-    out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     done = len(read_jsonl(episodes))
     assert done == 2

@@ -14,6 +14,8 @@ from typing import Any
 import gymnasium as gym
 import pytest
 
+pytestmark = [pytest.mark.slow, pytest.mark.highway]
+
 ray = pytest.importorskip("ray", reason="the [ray] extra is not installed")
 pytest.importorskip("ray.rllib", reason="RLlib's requirements (the [ray] extra) are missing")
 
