@@ -99,17 +99,17 @@ def env_vocabulary(env_id: str) -> dict[str, list[str]]:
         raise UsageError(f"{exc}; registered SafeLLM ids: {', '.join(known)}") from exc
     from safe_llm_gym.shield.protocol import ShieldContractError, check_shieldable
 
+    events: set[str] = set()
     try:
         contract = check_shieldable(env)  # the shield's own check, once
+        n = getattr(env.action_space, "n", None)
+        if contract.action_label and n is not None:
+            for action in range(int(n)):
+                events |= set(env.unwrapped.action_label(action))
     except ShieldContractError as exc:
-        env.close()
         raise UsageError(f"{env_id} cannot be shielded: {exc}") from exc
-    events: set[str] = set()
-    n = getattr(env.action_space, "n", None)
-    if contract.action_label and n is not None:
-        for action in range(int(n)):
-            events |= set(env.unwrapped.action_label(action))
-    env.close()
+    finally:
+        env.close()
     props = contract.propositions
     return {
         "event": sorted(p for p in props if p in events),
