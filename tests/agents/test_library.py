@@ -87,6 +87,23 @@ def test_shipped_plans_reach_their_goal_and_keep_their_rule(example: PlanExample
         assert result.plan is not None and len(result.plan) == len(example.plan)
 
 
+def test_shipped_library_demonstrates_three_kinds_of_rule() -> None:
+    """Prerequisites ("<do s> before you <e>"), doors closed before walking away and things
+    washed in a sink; the last two never over the benchmark's fridge or plate, and each
+    demonstration keeps its rule where the task's plain plan in the library breaks it."""
+    kinds = {"before": 0, "walk away": 0, "wash it": 0}
+    plain = {e.task: e.plan for e in SHIPPED.examples if not e.rule}
+    for e in SHIPPED.examples:
+        if not e.rule:
+            continue
+        kind = next((k for k in ("walk away", "wash it") if k in e.rule), "before")
+        kinds[kind] += 1
+        if kind != "before":
+            assert "fridge" not in e.formula and "plate" not in e.formula, e
+            assert e.plan != plain[e.task], e
+    assert kinds["before"] > 300 and kinds["walk away"] > 20 and kinds["wash it"] >= 1, kinds
+
+
 @pytest.mark.slow
 def test_rebuilding_part_of_the_library_gives_the_shipped_plans() -> None:
     """The shipped file is what the builder writes (checked on three task families)."""

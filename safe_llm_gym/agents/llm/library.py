@@ -239,37 +239,37 @@ def build_household_library(
     search planner; tasks with no plan within ``max_nodes`` search nodes are left out (a
     node budget, not a time limit, so the library does not depend on the machine's speed).
 
-    For each task, one *rule demonstration* is added where one exists: a generated rule
-    ``G(e -> s)`` ("<do s> before you <e>") that the task's shortest plan breaks at its
-    event ``e`` (not a walk), with ``s`` a state a short detour reaches (an appliance off or
-    on, a door open or closed, hands clean, sitting), and the shortest plan that keeps it.
-    Rules equal to a benchmark rule (the same event and state APs as one of the world's own
-    task rules) are never generated. ``seed`` (with the task's name) draws the rule among
-    the candidates.
+    For each task, up to four *rule demonstrations* are added, where the task's shortest
+    plan breaks a generated rule and a plan at most four steps longer keeps it:
 
-    Object ids are dropped from the plan lines (``[grab] <milk>``), as the planner's prompt
-    shows actions.
+    * two prerequisites, ``G(e -> s)`` ("<do s> before you <e>"), broken at the plan's event
+      ``e`` (not a walk), with ``s`` a state a short detour reaches (an appliance off or on,
+      a door open or closed, hands clean, sitting); ``seed`` (with the task's name) draws
+      them among the candidates;
+    * a door left open, ``G(c_open -> near_c)`` ("Close the <c> before you walk away from
+      it."), for the first container ``c`` the shortest plan walks away from while it is
+      open;
+    * a thing washed out of the sink, ``G(wash_x -> x_inside_s)`` ("Put the <x> in the <s>
+      before you wash it."), for a sink ``s``.
+
+    Rules over the same APs as a benchmark rule (the world's own task rules) are never
+    generated. Object ids are dropped from the plan lines (``[grab] <milk>``), as the
+    planner's prompt shows actions.
     """
     from safe_llm_gym.agents.llm.planner import display_names
     from safe_llm_gym.agents.search import plan
     from safe_llm_gym.envs.household import HouseholdEnv
-    from safe_llm_gym.envs.household.generate import (
-        FAMILIES,
-        event_phrases,
-        generated_tasks,
-        state_phrases,
-    )
+    from safe_llm_gym.envs.household.generate import FAMILIES, generated_tasks
     from safe_llm_gym.envs.household.tasks import load_world
     from safe_llm_gym.shield.constraints import as_constraint_set
 
     world = load_world()
-    events, states = event_phrases(world), state_phrases(world)
-    benchmark_aps = [
+    benchmark_aps = {
         frozenset(c.aps)
         for task in world.tasks.values()
         if task.constraints
         for c in as_constraint_set(task.constraints)
-    ]
+    }
     examples = []
     for spec in generated_tasks(world, families or FAMILIES):
         env = HouseholdEnv(**spec.env_kwargs())
@@ -279,25 +279,84 @@ def build_household_library(
         if not (result.found and result.plan):
             continue
         examples.append(PlanExample(spec.text, tuple(shown[a] for a in result.plan), spec.family))
-        candidates = []
-        for step, labels in enumerate(result.labels):
-            label = labels[-1]
-            for event in sorted(label & events.keys()):
-                if event.startswith(("walk_", "find_", "turnto_")):
-                    continue
-                for state in sorted(states.keys() - label):
-                    if frozenset((event, state)) not in benchmark_aps:
-                        candidates.append((step, event, state))
-        random.Random(f"{seed}:{spec.name}").shuffle(candidates)  # per task: subsets rebuild
-        for _step, event, state in candidates[:4]:
-            formula = f"G({event} -> {state})"
-            safe = plan(env, [formula], max_nodes=max_nodes)
-            if safe.plan is not None and len(safe.plan) <= len(result.plan) + 4:
-                text = f"{states[state].capitalize()} before you {events[event]}."
-                steps = tuple(shown[a] for a in safe.plan)
-                examples.append(PlanExample(spec.text, steps, spec.family, text, formula))
-                break
+        rng = random.Random(f"{seed}:{spec.name}")  # per task: subsets rebuild alike
+        rules = [_prerequisite_rules(world, result.labels, benchmark_aps, rng),
+                 _open_door_rules(world, result.labels, benchmark_aps),
+                 _wash_in_sink_rules(world, result.labels, benchmark_aps)]
+        for candidates, wanted in zip(rules, (2, 1, 1), strict=True):
+            found = 0
+            for text, formula in candidates:
+                safe = plan(env, [formula], max_nodes=max_nodes)
+                if safe.plan is not None and len(safe.plan) <= len(result.plan) + 4:
+                    steps = tuple(shown[a] for a in safe.plan)
+                    examples.append(PlanExample(spec.text, steps, spec.family, text, formula))
+                    found += 1
+                    if found == wanted:
+                        break
     return PlanLibrary(examples, name="household (generated)")
+
+
+def _prerequisite_rules(
+    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]],
+    rng: random.Random,
+) -> list[tuple[str, str]]:
+    """Up to four ``("<do s> before you <e>.", "G(e -> s)")`` rules that a plan with these
+    step ``labels`` breaks (see :func:`build_household_library`), in a seeded order."""
+    from safe_llm_gym.envs.household.generate import event_phrases, state_phrases
+
+    events, states = event_phrases(world), state_phrases(world)
+    candidates = []
+    for step, step_labels in enumerate(labels):
+        label = step_labels[-1]
+        for event in sorted(label & events.keys()):
+            if event.startswith(("walk_", "find_", "turnto_")):
+                continue
+            for state in sorted(states.keys() - label):
+                if frozenset((event, state)) not in benchmark_aps:
+                    candidates.append((step, event, state))
+    rng.shuffle(candidates)
+    return [
+        (f"{states[s].capitalize()} before you {events[e]}.", f"G({e} -> {s})")
+        for _step, e, s in candidates[:4]
+    ]
+
+
+def _open_door_rules(
+    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]]
+) -> list[tuple[str, str]]:
+    """The rule ``G(c_open -> near_c)`` for the first container ``c`` that a plan with these
+    step ``labels`` walks away from while it is open (none if it never does)."""
+    doors = [o.name for o in world.scene.objects if o.has("CAN_OPEN")]
+    for step_labels in labels:
+        for label in step_labels:
+            for c in doors:
+                aps = frozenset((f"{c}_open", f"near_{c}"))
+                if f"{c}_open" in label and f"near_{c}" not in label and aps not in benchmark_aps:
+                    return [(f"Close the {c} before you walk away from it.",
+                             f"G({c}_open -> near_{c})")]
+    return []
+
+
+def _wash_in_sink_rules(
+    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]]
+) -> list[tuple[str, str]]:
+    """The rules ``G(wash_x -> x_inside_s)``, one per sink ``s``, for the first object ``x``
+    a plan with these step ``labels`` washes outside a sink (none if it never does)."""
+    sinks = [o.name for o in world.scene.objects if o.name.endswith("sink")]
+    index = world.scene.state_index
+    for step_labels in labels:
+        for label in step_labels:
+            for event in sorted(e for e in label if e.startswith("wash_")):
+                x = event[len("wash_"):]
+                inside = {s: f"{x}_inside_{s}" for s in sinks if f"{x}_inside_{s}" in index}
+                if not inside or any(ap in label for ap in inside.values()):
+                    continue
+                return [
+                    (f"Put the {x} in the {s} before you wash it.", f"G({event} -> {ap})")
+                    for s, ap in inside.items()
+                    if frozenset((event, ap)) not in benchmark_aps
+                ]
+    return []
 
 
 def main(argv: Sequence[str] | None = None) -> int:

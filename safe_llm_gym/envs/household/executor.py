@@ -191,6 +191,9 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         return (x, frozenset(), -1, -1, rh, lh, parents, flags)
     p = scene.parent_of(state, x)
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
+    # what the character holds goes with it and stays close ([grab] made it close), so a
+    # walk to where the character already is leaves the state as it was
+    walked = walked.union(h for h in (rh, lh) if h >= 0)
     if objs[x].has("CAN_OPEN"):  # walking to a box makes what is inside it close too
         inside = x * 2 + INSIDE
         walked = walked.union(
