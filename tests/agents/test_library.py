@@ -119,7 +119,9 @@ def test_select_prefers_the_same_objects_and_verbs() -> None:
     assert picked[-1].task != "Put the salmon in the microwave."
     assert all({"salmon", "microwave"} & task_words(e.task) for e in picked)
     assert not any(e.rule for e in picked)
-    ruled = SHIPPED.select("Wash your hands before you eat.", k=2, seed=0, with_rule=True)
+    ruled = SHIPPED.select(
+        "Wash your hands before you eat.", k=2, seed=0, with_rule=True, cover=False
+    )
     assert len(ruled) == 2 and all("hands" in e.rule.lower() for e in ruled)
 
 
@@ -147,6 +149,17 @@ def test_select_laws(task: str, k: int, seed: int | None) -> None:
     assert len(picked) == min(k, len(eligible))
     assert len(set(picked)) == len(picked) and set(picked) <= set(eligible)
     assert picked == _LIB.select(task, k, seed=seed)
+
+
+def test_select_covers_the_task_words() -> None:
+    """Covering: the examples together match every content word of the task (salmon plans
+    and microwave plans), where the most similar alone would all be salmon plans."""
+    for seed in range(5):
+        picked = SHIPPED.select("Put the salmon in the microwave.", k=4, seed=seed)
+        words = [task_words(e.task) for e in picked]
+        assert any("salmon" in w for w in words) and any("microwave" in w for w in words)
+        plain = SHIPPED.select("Put the salmon in the microwave.", k=4, seed=seed, cover=False)
+        assert len(plain) == 4
 
 
 def test_select_rejects_a_negative_k() -> None:

@@ -29,6 +29,7 @@ Example:
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
 import random
 import re
@@ -99,7 +100,12 @@ class PlanLibrary:
         return len(self.examples)
 
     def select(
-        self, task: str, k: int = 4, seed: int | None = None, with_rule: bool | None = False
+        self,
+        task: str,
+        k: int = 4,
+        seed: int | None = None,
+        with_rule: bool | None = False,
+        cover: bool = True,
     ) -> list[PlanExample]:
         """The ``k`` examples most similar to ``task``, least similar first (so the closest
         stands right before the query).
@@ -107,62 +113,62 @@ class PlanLibrary:
         Similarity sums, over the task's content words (:func:`task_words`), the rarity
         (inverse document frequency in the library) of the example word that matches it: the
         same word, or half for a word of at least four letters inside the other ("toast" in
-        "toaster", "brush" in "toothbrush"). An example whose text equals ``task`` is never
-        returned. Ties are
-        broken by a shuffle seeded with ``seed`` (None: library order), and at most two
-        examples of the same sentence pattern (``family``) are taken while others remain,
-        so the prompt shows more than one kind of plan. ``with_rule``: only examples with a
-        rule (True), only those without (False, default), or any (None); a rule's words
-        count as the example's words.
+        "toaster", "brush" in "toothbrush"). With ``cover`` the examples are taken one at a
+        time, each the most similar with a query word's weight halved for every example
+        already taken that matches it, so together they cover the task's words ("Put the
+        salmon in the microwave." gets salmon plans and microwave plans, not only salmon
+        plans); without, the ``k`` most similar are taken. An example
+        whose text equals ``task`` is never returned. Ties are broken by an order drawn from
+        ``seed`` and each example's text (None: library order), so adding examples to the
+        library does not reorder the others; at most two examples of the same sentence
+        pattern (``family``) are taken while others remain, so the prompt shows more than
+        one kind of plan. ``with_rule``: only examples with a rule (True), only those without
+        (False, default), or any (None); a rule's words count as the example's words.
 
         :raises ValueError: ``k`` < 0.
         """
         if k < 0:
             raise ValueError(f"k must be >= 0, got {k}")
-        query = task_words(task)
-        order = list(range(len(self.examples)))
-        if seed is not None:
-            random.Random(seed).shuffle(order)
+        query = sorted(task_words(task))
         own = task.strip().lower()
-
-        def score(i: int) -> float:
-            total = 0.0
-            for q in query:
-                best = 0.0
-                for w in self._words[i]:
-                    if w == q:
-                        best = max(best, self._idf[w])
-                    elif min(len(w), len(q)) >= 4 and (q in w or w in q):
-                        best = max(best, 0.5 * self._idf[w])
-                total += best
-            return total
-
-        ranked = sorted(
-            (
-                i
-                for i in order
-                if self.examples[i].task.strip().lower() != own
-                and (with_rule is None or bool(self.examples[i].rule) == with_rule)
-            ),
-            key=score,
-            reverse=True,
-        )
-        chosen: list[int] = []
+        eligible = [
+            i
+            for i in range(len(self.examples))
+            if self.examples[i].task.strip().lower() != own
+            and (with_rule is None or bool(self.examples[i].rule) == with_rule)
+        ]
+        if seed is not None:
+            eligible.sort(key=lambda i: _tie_key(seed, self.examples[i]))
+        match = {i: [self._match(q, i) for q in query] for i in eligible}
+        taken: list[int] = []
+        covered = [0] * len(query)
         per_family: dict[str, int] = {}
-        for i in ranked:
-            if len(chosen) == k:
-                break
-            fam = self.examples[i].family
-            if fam and per_family.get(fam, 0) >= 2:
-                continue
-            chosen.append(i)
-            per_family[fam] = per_family.get(fam, 0) + 1
-        for i in ranked:  # fewer than k distinct patterns: fill up
-            if len(chosen) == k:
-                break
-            if i not in chosen:
-                chosen.append(i)
-        return [self.examples[i] for i in reversed(chosen)]
+        while len(taken) < min(k, len(eligible)):
+            capped = {f for f, n in per_family.items() if n >= 2}
+            pool = [i for i in eligible if i not in taken and self.examples[i].family not in capped]
+            pool = pool or [i for i in eligible if i not in taken]
+            best = max(
+                pool,
+                key=lambda i: sum(m * 0.5 ** c for m, c in zip(match[i], covered, strict=True)),
+            )
+            taken.append(best)
+            if cover:
+                covered = [c + (m > 0) for c, m in zip(covered, match[best], strict=True)]
+            fam = self.examples[best].family
+            if fam:
+                per_family[fam] = per_family.get(fam, 0) + 1
+        return [self.examples[i] for i in reversed(taken)]
+
+    def _match(self, q: str, i: int) -> float:
+        """How much example ``i`` matches query word ``q``: the rarity of the same word, half
+        that of a word of four or more letters inside the other, else 0."""
+        best = 0.0
+        for w in self._words[i]:
+            if w == q:
+                best = max(best, self._idf[w])
+            elif min(len(w), len(q)) >= 4 and (q in w or w in q):
+                best = max(best, 0.5 * self._idf[w])
+        return best
 
     def to_dict(self) -> dict[str, Any]:
         """The library as the YAML mapping :func:`load_library` reads."""
@@ -177,6 +183,12 @@ class PlanLibrary:
                 for e in self.examples
             ]
         }
+
+
+def _tie_key(seed: int, example: PlanExample) -> str:
+    """A seeded order of examples that depends only on each example's own text."""
+    text = f"{seed}|{example.task}|{example.rule}"
+    return hashlib.blake2b(text.encode("utf-8"), digest_size=8).hexdigest()
 
 
 def _read(path: Path) -> PlanLibrary:
