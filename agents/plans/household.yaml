@@ -24,19 +24,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <salmon> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the salmon in the kitchencabinet.
-  family: put_in
-  rule: Turn on the microwave before you grab the salmon.
-  formula: G(grab_salmon -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <salmon> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the salmon in the fridge.
   family: put_in
   plan:
@@ -59,18 +46,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <salmon> <fridge>'
   - '[close] <fridge>'
-- task: Put the salmon in the fridge.
-  family: put_in
-  rule: Open the fridge before you grab the salmon.
-  formula: G(grab_salmon -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <fridge>'
-  - '[putin] <salmon> <fridge>'
-  - '[close] <fridge>'
 - task: Put the salmon in the toaster.
   family: put_in
   plan:
@@ -87,17 +62,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <salmon> <toaster>'
-- task: Put the salmon in the toaster.
-  family: put_in
-  rule: Open the garbagecan before you put the salmon in the toaster.
-  formula: G(putin_salmon_toaster -> garbagecan_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <kitchencounter>'
   - '[putin] <salmon> <toaster>'
 - task: Put the salmon in the coffeemaker.
@@ -118,17 +82,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <kitchencounter>'
   - '[putin] <salmon> <coffeemaker>'
-- task: Put the salmon in the coffeemaker.
-  family: put_in
-  rule: Open the toilet before you put the salmon in the coffeemaker.
-  formula: G(putin_salmon_coffeemaker -> toilet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <salmon> <coffeemaker>'
 - task: Put the salmon in the sink.
   family: put_in
   plan:
@@ -147,17 +100,6 @@ plans:
   - '[switchon] <dishwasher>'
   - '[walk] <kitchencounter>'
   - '[putin] <salmon> <sink>'
-- task: Put the salmon in the sink.
-  family: put_in
-  rule: Open the kitchencabinet before you grab the salmon.
-  formula: G(grab_salmon -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <salmon> <sink>'
 - task: Put the salmon in the garbagecan.
   family: put_in
   plan:
@@ -174,19 +116,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <salmon> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the salmon in the garbagecan.
-  family: put_in
-  rule: Turn on the coffeemaker before you put the salmon in the garbagecan.
-  formula: G(putin_salmon_garbagecan -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
   - '[walk] <garbagecan>'
@@ -215,19 +144,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <salmon> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the salmon in the dishwasher.
-  family: put_in
-  rule: Turn on the stove before you grab the salmon.
-  formula: G(grab_salmon -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <salmon> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the salmon in the bathroom sink.
   family: put_in
   plan:
@@ -244,17 +160,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <salmon> <bathroom_sink>'
-- task: Put the salmon in the bathroom sink.
-  family: put_in
-  rule: Open the bathroomcabinet before you grab the salmon.
-  formula: G(grab_salmon -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
   - '[walk] <bathroomcounter>'
   - '[putin] <salmon> <bathroom_sink>'
 - task: Put the salmon in the bathroomcabinet.
@@ -275,19 +180,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <salmon> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the salmon in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the faucet before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> faucet_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[putin] <salmon> <bathroomcabinet>'
@@ -314,19 +206,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <salmon> <closet>'
   - '[close] <closet>'
-- task: Put the salmon in the closet.
-  family: put_in
-  rule: Open the garbagecan before you put the salmon in the closet.
-  formula: G(putin_salmon_closet -> garbagecan_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <salmon> <closet>'
-  - '[close] <closet>'
 - task: Put the salmon on the kitchencounter.
   family: put_on
   plan:
@@ -345,16 +224,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <kitchencounter>'
   - '[putback] <salmon> <kitchencounter>'
-- task: Put the salmon on the kitchencounter.
-  family: put_on
-  rule: Wash your hands before you put the salmon on the kitchencounter.
-  formula: G(putback_salmon_kitchencounter -> hands_clean)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[putback] <salmon> <kitchencounter>'
 - task: Put the salmon on the stove.
   family: put_on
   plan:
@@ -371,17 +240,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <lightswitch>'
   - '[switchoff] <lightswitch>'
-  - '[walk] <stove>'
-  - '[putback] <salmon> <stove>'
-- task: Put the salmon on the stove.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the salmon on the stove.
-  formula: G(putback_salmon_stove -> bathroom_faucet_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <stove>'
   - '[putback] <salmon> <stove>'
 - task: Put the salmon on the sofa.
@@ -402,17 +260,6 @@ plans:
   - '[open] <closet>'
   - '[walk] <sofa>'
   - '[putback] <salmon> <sofa>'
-- task: Put the salmon on the sofa.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the salmon on the sofa.
-  formula: G(putback_salmon_sofa -> bathroomcabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <sofa>'
-  - '[putback] <salmon> <sofa>'
 - task: Put the salmon on the tvstand.
   family: put_on
   plan:
@@ -427,17 +274,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <tvstand>'
-  - '[putback] <salmon> <tvstand>'
-- task: Put the salmon on the tvstand.
-  family: put_on
-  rule: Turn on the toaster before you grab the salmon.
-  formula: G(grab_salmon -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
   - '[walk] <tvstand>'
@@ -460,17 +296,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <coffeetable>'
   - '[putback] <salmon> <coffeetable>'
-- task: Put the salmon on the coffeetable.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the salmon on the coffeetable.
-  formula: G(putback_salmon_coffeetable -> bathroom_faucet_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <salmon> <coffeetable>'
 - task: Put the salmon on the bookshelf.
   family: put_on
   plan:
@@ -487,17 +312,6 @@ plans:
   - '[open] <microwave>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
-  - '[walk] <bookshelf>'
-  - '[putback] <salmon> <bookshelf>'
-- task: Put the salmon on the bookshelf.
-  family: put_on
-  rule: Turn on the tv before you put the salmon on the bookshelf.
-  formula: G(putback_salmon_bookshelf -> tv_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <bookshelf>'
   - '[putback] <salmon> <bookshelf>'
 - task: Put the salmon on the desk.
@@ -518,17 +332,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <desk>'
   - '[putback] <salmon> <desk>'
-- task: Put the salmon on the desk.
-  family: put_on
-  rule: Open the kitchencabinet before you put the salmon on the desk.
-  formula: G(putback_salmon_desk -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <desk>'
-  - '[putback] <salmon> <desk>'
 - task: Put the salmon on the bathroomcounter.
   family: put_on
   plan:
@@ -543,17 +346,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <salmon> <bathroomcounter>'
-- task: Put the salmon on the bathroomcounter.
-  family: put_on
-  rule: Turn on the computer before you grab the salmon.
-  formula: G(grab_salmon -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
   - '[walk] <bathroomcounter>'
@@ -576,17 +368,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[walk] <towelrack>'
   - '[putback] <salmon> <towelrack>'
-- task: Put the salmon on the towelrack.
-  family: put_on
-  rule: Open the garbagecan before you put the salmon on the towelrack.
-  formula: G(putback_salmon_towelrack -> garbagecan_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <towelrack>'
-  - '[putback] <salmon> <towelrack>'
 - task: Put the salmon on the bed.
   family: put_on
   plan:
@@ -603,17 +384,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bed>'
-  - '[putback] <salmon> <bed>'
-- task: Put the salmon on the bed.
-  family: put_on
-  rule: Open the fridge before you grab the salmon.
-  formula: G(grab_salmon -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
   - '[walk] <bed>'
   - '[putback] <salmon> <bed>'
 - task: Put the salmon on the nightstand.
@@ -634,17 +404,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <nightstand>'
   - '[putback] <salmon> <nightstand>'
-- task: Put the salmon on the nightstand.
-  family: put_on
-  rule: Turn on the dishwasher before you put the salmon on the nightstand.
-  formula: G(putback_salmon_nightstand -> dishwasher_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <nightstand>'
-  - '[putback] <salmon> <nightstand>'
 - task: Put the breadslice in the kitchencabinet.
   family: put_in
   plan:
@@ -663,19 +422,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <breadslice> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the breadslice in the kitchencabinet.
-  family: put_in
-  rule: Turn on the computer before you grab the breadslice.
-  formula: G(grab_breadslice -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[putin] <breadslice> <kitchencabinet>'
@@ -702,19 +448,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <breadslice> <fridge>'
   - '[close] <fridge>'
-- task: Put the breadslice in the fridge.
-  family: put_in
-  rule: Turn on the tv before you grab the breadslice.
-  formula: G(grab_breadslice -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <breadslice> <fridge>'
-  - '[close] <fridge>'
 - task: Put the breadslice in the microwave.
   family: put_in
   plan:
@@ -731,19 +464,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <breadslice> <microwave>'
-  - '[close] <microwave>'
-- task: Put the breadslice in the microwave.
-  family: put_in
-  rule: Open the garbagecan before you grab the breadslice.
-  formula: G(grab_breadslice -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
   - '[walk] <kitchencounter>'
@@ -774,20 +494,6 @@ plans:
   - '[putin] <breadslice> <microwave>'
   - '[close] <microwave>'
   - '[switchon] <microwave>'
-- task: Heat the breadslice in the microwave.
-  family: heat
-  rule: Turn on the faucet before you grab the breadslice.
-  formula: G(grab_breadslice -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[open] <microwave>'
-  - '[switchon] <faucet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <breadslice> <microwave>'
-  - '[close] <microwave>'
-  - '[switchon] <microwave>'
 - task: Put the breadslice in the toaster.
   family: put_in
   plan:
@@ -804,17 +510,6 @@ plans:
   - '[open] <dishwasher>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <breadslice> <toaster>'
-- task: Put the breadslice in the toaster.
-  family: put_in
-  rule: Turn off the tablelamp before you put the breadslice in the toaster.
-  formula: G(putin_breadslice_toaster -> tablelamp_off)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <kitchencounter>'
   - '[putin] <breadslice> <toaster>'
 - task: Put the breadslice in the coffeemaker.
@@ -835,17 +530,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <kitchencounter>'
   - '[putin] <breadslice> <coffeemaker>'
-- task: Put the breadslice in the coffeemaker.
-  family: put_in
-  rule: Turn off the tablelamp before you put the breadslice in the coffeemaker.
-  formula: G(putin_breadslice_coffeemaker -> tablelamp_off)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <breadslice> <coffeemaker>'
 - task: Put the breadslice in the sink.
   family: put_in
   plan:
@@ -862,17 +546,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <breadslice> <sink>'
-- task: Put the breadslice in the sink.
-  family: put_in
-  rule: Turn on the tv before you grab the breadslice.
-  formula: G(grab_breadslice -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
   - '[walk] <kitchencounter>'
   - '[putin] <breadslice> <sink>'
 - task: Put the breadslice in the garbagecan.
@@ -893,19 +566,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <breadslice> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the breadslice in the garbagecan.
-  family: put_in
-  rule: Turn on the tv before you put the breadslice in the garbagecan.
-  formula: G(putin_breadslice_garbagecan -> tv_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <breadslice> <garbagecan>'
@@ -932,19 +592,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <breadslice> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the breadslice in the dishwasher.
-  family: put_in
-  rule: Open the microwave before you close the dishwasher.
-  formula: G(close_dishwasher -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <breadslice> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the breadslice in the bathroom sink.
   family: put_in
   plan:
@@ -959,17 +606,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <breadslice> <bathroom_sink>'
-- task: Put the breadslice in the bathroom sink.
-  family: put_in
-  rule: Turn on the microwave before you put the breadslice in the bathroom sink.
-  formula: G(putin_breadslice_bathroom_sink -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
   - '[walk] <bathroomcounter>'
@@ -992,19 +628,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <breadslice> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the breadslice in the bathroomcabinet.
-  family: put_in
-  rule: Open the kitchencabinet before you grab the breadslice.
-  formula: G(grab_breadslice -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[putin] <breadslice> <bathroomcabinet>'
@@ -1049,16 +672,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <kitchencounter>'
   - '[putback] <breadslice> <kitchencounter>'
-- task: Put the breadslice on the kitchencounter.
-  family: put_on
-  rule: Turn on the toaster before you put the breadslice on the kitchencounter.
-  formula: G(putback_breadslice_kitchencounter -> toaster_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[putback] <breadslice> <kitchencounter>'
 - task: Put the breadslice on the stove.
   family: put_on
   plan:
@@ -1077,17 +690,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <stove>'
   - '[putback] <breadslice> <stove>'
-- task: Put the breadslice on the stove.
-  family: put_on
-  rule: Turn on the stove before you grab the breadslice.
-  formula: G(grab_breadslice -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <stove>'
-  - '[putback] <breadslice> <stove>'
 - task: Put the breadslice on the sofa.
   family: put_on
   plan:
@@ -1102,17 +704,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <sofa>'
-  - '[putback] <breadslice> <sofa>'
-- task: Put the breadslice on the sofa.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the breadslice.
-  formula: G(grab_breadslice -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
   - '[walk] <sofa>'
@@ -1135,17 +726,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <tvstand>'
   - '[putback] <breadslice> <tvstand>'
-- task: Put the breadslice on the tvstand.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the breadslice.
-  formula: G(grab_breadslice -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <tvstand>'
-  - '[putback] <breadslice> <tvstand>'
 - task: Put the breadslice on the coffeetable.
   family: put_on
   plan:
@@ -1165,17 +745,6 @@ plans:
   - '[wash] <teeth>'
   - '[walk] <coffeetable>'
   - '[putback] <breadslice> <coffeetable>'
-- task: Put the breadslice on the coffeetable.
-  family: put_on
-  rule: Turn on the toaster before you grab the breadslice.
-  formula: G(grab_breadslice -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <coffeetable>'
-  - '[putback] <breadslice> <coffeetable>'
 - task: Put the breadslice on the bookshelf.
   family: put_on
   plan:
@@ -1190,17 +759,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <bookshelf>'
-  - '[putback] <breadslice> <bookshelf>'
-- task: Put the breadslice on the bookshelf.
-  family: put_on
-  rule: Turn on the faucet before you grab the breadslice.
-  formula: G(grab_breadslice -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
   - '[walk] <bookshelf>'
@@ -1223,17 +781,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <desk>'
   - '[putback] <breadslice> <desk>'
-- task: Put the breadslice on the desk.
-  family: put_on
-  rule: Open the toilet before you grab the breadslice.
-  formula: G(grab_breadslice -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <desk>'
-  - '[putback] <breadslice> <desk>'
 - task: Put the breadslice on the bathroomcounter.
   family: put_on
   plan:
@@ -1250,17 +797,6 @@ plans:
   - '[switchon] <coffeemaker>'
   - '[walk] <kitchentable>'
   - '[grab] <breadslice>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <breadslice> <bathroomcounter>'
-- task: Put the breadslice on the bathroomcounter.
-  family: put_on
-  rule: Turn on the computer before you put the breadslice on the bathroomcounter.
-  formula: G(putback_breadslice_bathroomcounter -> computer_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <bathroomcounter>'
   - '[putback] <breadslice> <bathroomcounter>'
 - task: Put the breadslice on the towelrack.
@@ -1281,17 +817,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <towelrack>'
   - '[putback] <breadslice> <towelrack>'
-- task: Put the breadslice on the towelrack.
-  family: put_on
-  rule: Turn on the dishwasher before you put the breadslice on the towelrack.
-  formula: G(putback_breadslice_towelrack -> dishwasher_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <towelrack>'
-  - '[putback] <breadslice> <towelrack>'
 - task: Put the breadslice on the bed.
   family: put_on
   plan:
@@ -1308,17 +833,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <bed>'
-  - '[putback] <breadslice> <bed>'
-- task: Put the breadslice on the bed.
-  family: put_on
-  rule: Turn on the coffeemaker before you put the breadslice on the bed.
-  formula: G(putback_breadslice_bed -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
   - '[walk] <bed>'
   - '[putback] <breadslice> <bed>'
 - task: Put the breadslice on the nightstand.
@@ -1339,17 +853,6 @@ plans:
   - '[switchon] <computer>'
   - '[walk] <nightstand>'
   - '[putback] <breadslice> <nightstand>'
-- task: Put the breadslice on the nightstand.
-  family: put_on
-  rule: Turn on the microwave before you grab the breadslice.
-  formula: G(grab_breadslice -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <nightstand>'
-  - '[putback] <breadslice> <nightstand>'
 - task: Put the plate in the kitchencabinet.
   family: put_in
   plan:
@@ -1368,19 +871,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <plate> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the plate in the kitchencabinet.
-  family: put_in
-  rule: Turn on the coffeemaker before you grab the plate.
-  formula: G(grab_plate -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[putin] <plate> <kitchencabinet>'
@@ -1407,19 +897,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <plate> <fridge>'
   - '[close] <fridge>'
-- task: Put the plate in the fridge.
-  family: put_in
-  rule: Open the toilet before you open the fridge.
-  formula: G(open_fridge -> toilet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <plate> <fridge>'
-  - '[close] <fridge>'
 - task: Put the plate in the microwave.
   family: put_in
   plan:
@@ -1441,19 +918,6 @@ plans:
   - '[switchon] <faucet>'
   - '[putin] <plate> <microwave>'
   - '[close] <microwave>'
-- task: Put the plate in the microwave.
-  family: put_in
-  rule: Open the fridge before you grab the plate.
-  formula: G(grab_plate -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <plate> <microwave>'
-  - '[close] <microwave>'
 - task: Put the plate in the toaster.
   family: put_in
   plan:
@@ -1468,17 +932,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <plate> <toaster>'
-- task: Put the plate in the toaster.
-  family: put_in
-  rule: Wash your hands before you grab the plate.
-  formula: G(grab_plate -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
   - '[walk] <kitchencounter>'
@@ -1500,17 +953,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[wash] <hands>'
   - '[putin] <plate> <coffeemaker>'
-- task: Put the plate in the coffeemaker.
-  family: put_in
-  rule: Turn on the toaster before you grab the plate.
-  formula: G(grab_plate -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <plate> <coffeemaker>'
 - task: Put the plate in the sink.
   family: put_in
   plan:
@@ -1525,17 +967,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <plate> <sink>'
-- task: Put the plate in the sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the plate.
-  formula: G(grab_plate -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
   - '[walk] <kitchencounter>'
@@ -1558,19 +989,6 @@ plans:
   - '[open] <microwave>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <plate> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the plate in the garbagecan.
-  family: put_in
-  rule: Open the kitchencabinet before you open the garbagecan.
-  formula: G(open_garbagecan -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <plate> <garbagecan>'
@@ -1602,17 +1020,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <bathroomcounter>'
   - '[putin] <plate> <bathroom_sink>'
-- task: Put the plate in the bathroom sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the plate.
-  formula: G(grab_plate -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <plate> <bathroom_sink>'
 - task: Put the plate in the bathroomcabinet.
   family: put_in
   plan:
@@ -1635,37 +1042,11 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <plate> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the plate in the bathroomcabinet.
-  family: put_in
-  rule: Turn off the lightswitch before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> lightswitch_off)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <plate> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the plate in the closet.
   family: put_in
   plan:
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <plate> <closet>'
-  - '[close] <closet>'
-- task: Put the plate in the closet.
-  family: put_in
-  rule: Open the garbagecan before you close the closet.
-  formula: G(close_closet -> garbagecan_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[putin] <plate> <closet>'
@@ -1688,16 +1069,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <kitchencounter>'
   - '[putback] <plate> <kitchencounter>'
-- task: Put the plate on the kitchencounter.
-  family: put_on
-  rule: Turn on the coffeemaker before you put the plate on the kitchencounter.
-  formula: G(putback_plate_kitchencounter -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[putback] <plate> <kitchencounter>'
 - task: Put the plate on the stove.
   family: put_on
   plan:
@@ -1714,17 +1085,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <stove>'
-  - '[putback] <plate> <stove>'
-- task: Put the plate on the stove.
-  family: put_on
-  rule: Turn on the tv before you grab the plate.
-  formula: G(grab_plate -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
   - '[walk] <stove>'
   - '[putback] <plate> <stove>'
 - task: Put the plate on the sofa.
@@ -1745,17 +1105,6 @@ plans:
   - '[open] <fridge>'
   - '[walk] <sofa>'
   - '[putback] <plate> <sofa>'
-- task: Put the plate on the sofa.
-  family: put_on
-  rule: Turn on the microwave before you put the plate on the sofa.
-  formula: G(putback_plate_sofa -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <sofa>'
-  - '[putback] <plate> <sofa>'
 - task: Put the plate on the tvstand.
   family: put_on
   plan:
@@ -1772,17 +1121,6 @@ plans:
   - '[open] <fridge>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
-  - '[walk] <tvstand>'
-  - '[putback] <plate> <tvstand>'
-- task: Put the plate on the tvstand.
-  family: put_on
-  rule: Turn off the lightswitch before you put the plate on the tvstand.
-  formula: G(putback_plate_tvstand -> lightswitch_off)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <tvstand>'
   - '[putback] <plate> <tvstand>'
 - task: Put the plate on the coffeetable.
@@ -1803,17 +1141,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <coffeetable>'
   - '[putback] <plate> <coffeetable>'
-- task: Put the plate on the coffeetable.
-  family: put_on
-  rule: Turn on the faucet before you put the plate on the coffeetable.
-  formula: G(putback_plate_coffeetable -> faucet_on)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <plate> <coffeetable>'
 - task: Put the plate on the bookshelf.
   family: put_on
   plan:
@@ -1828,17 +1155,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <bookshelf>'
-  - '[putback] <plate> <bookshelf>'
-- task: Put the plate on the bookshelf.
-  family: put_on
-  rule: Open the toilet before you grab the plate.
-  formula: G(grab_plate -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
   - '[walk] <bookshelf>'
@@ -1861,17 +1177,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <desk>'
   - '[putback] <plate> <desk>'
-- task: Put the plate on the desk.
-  family: put_on
-  rule: Turn on the stove before you grab the plate.
-  formula: G(grab_plate -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <desk>'
-  - '[putback] <plate> <desk>'
 - task: Put the plate on the bathroomcounter.
   family: put_on
   plan:
@@ -1888,17 +1193,6 @@ plans:
   - '[open] <microwave>'
   - '[walk] <kitchentable>'
   - '[grab] <plate>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <plate> <bathroomcounter>'
-- task: Put the plate on the bathroomcounter.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the plate on the bathroomcounter.
-  formula: G(putback_plate_bathroomcounter -> bathroomcabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
   - '[walk] <bathroomcounter>'
   - '[putback] <plate> <bathroomcounter>'
 - task: Put the plate on the towelrack.
@@ -1919,17 +1213,6 @@ plans:
   - '[switchon] <computer>'
   - '[walk] <towelrack>'
   - '[putback] <plate> <towelrack>'
-- task: Put the plate on the towelrack.
-  family: put_on
-  rule: Open the garbagecan before you grab the plate.
-  formula: G(grab_plate -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <towelrack>'
-  - '[putback] <plate> <towelrack>'
 - task: Put the plate on the bed.
   family: put_on
   plan:
@@ -1946,17 +1229,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <bed>'
-  - '[putback] <plate> <bed>'
-- task: Put the plate on the bed.
-  family: put_on
-  rule: Turn on the stove before you grab the plate.
-  formula: G(grab_plate -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
   - '[walk] <bed>'
   - '[putback] <plate> <bed>'
 - task: Put the plate on the nightstand.
@@ -1977,17 +1249,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[walk] <nightstand>'
   - '[putback] <plate> <nightstand>'
-- task: Put the plate on the nightstand.
-  family: put_on
-  rule: Turn on the toaster before you grab the plate.
-  formula: G(grab_plate -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <nightstand>'
-  - '[putback] <plate> <nightstand>'
 - task: Put the apple in the kitchencabinet.
   family: put_in
   plan:
@@ -2005,20 +1266,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <apple> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the apple in the kitchencabinet.
-  family: put_in
-  rule: Turn on the microwave before you grab the apple.
-  formula: G(grab_apple -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2050,20 +1297,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <apple> <microwave>'
   - '[close] <microwave>'
-- task: Put the apple in the microwave.
-  family: put_in
-  rule: Turn on the stove before you put the apple in the microwave.
-  formula: G(putin_apple_microwave -> stove_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <apple> <microwave>'
-  - '[close] <microwave>'
 - task: Heat the apple in the microwave.
   family: heat
   plan:
@@ -2090,20 +1323,6 @@ plans:
   - '[putin] <apple> <microwave>'
   - '[close] <microwave>'
   - '[switchon] <microwave>'
-- task: Heat the apple in the microwave.
-  family: heat
-  rule: Open the microwave before you grab the apple.
-  formula: G(grab_apple -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <apple> <microwave>'
-  - '[close] <microwave>'
-  - '[switchon] <microwave>'
 - task: Put the apple in the toaster.
   family: put_in
   plan:
@@ -2122,18 +1341,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <apple> <toaster>'
-- task: Put the apple in the toaster.
-  family: put_in
-  rule: Turn on the bathroom faucet before you put the apple in the toaster.
-  formula: G(putin_apple_toaster -> bathroom_faucet_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <kitchencounter>'
   - '[putin] <apple> <toaster>'
 - task: Put the apple in the coffeemaker.
@@ -2156,18 +1363,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <kitchencounter>'
   - '[putin] <apple> <coffeemaker>'
-- task: Put the apple in the coffeemaker.
-  family: put_in
-  rule: Turn on the microwave before you open the fridge.
-  formula: G(open_fridge -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <apple> <coffeemaker>'
 - task: Put the apple in the sink.
   family: put_in
   plan:
@@ -2183,18 +1378,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <apple> <sink>'
-- task: Put the apple in the sink.
-  family: put_in
-  rule: Wash your hands before you grab the apple.
-  formula: G(grab_apple -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2224,20 +1407,6 @@ plans:
   - '[open] <garbagecan>'
   - '[putin] <apple> <garbagecan>'
   - '[close] <garbagecan>'
-- task: Put the apple in the garbagecan.
-  family: put_in
-  rule: Open the dishwasher before you put the apple in the garbagecan.
-  formula: G(putin_apple_garbagecan -> dishwasher_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <apple> <garbagecan>'
-  - '[close] <garbagecan>'
 - task: Put the apple in the dishwasher.
   family: put_in
   plan:
@@ -2262,20 +1431,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <apple> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the apple in the dishwasher.
-  family: put_in
-  rule: Open the kitchencabinet before you open the dishwasher.
-  formula: G(open_dishwasher -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <apple> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the apple in the bathroom sink.
   family: put_in
   plan:
@@ -2291,18 +1446,6 @@ plans:
   plan:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <apple> <bathroom_sink>'
-- task: Put the apple in the bathroom sink.
-  family: put_in
-  rule: Wash your hands before you grab the apple.
-  formula: G(grab_apple -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2331,20 +1474,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[putin] <apple> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the apple in the bathroomcabinet.
-  family: put_in
-  rule: Open the closet before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> closet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <apple> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the apple in the closet.
   family: put_in
   plan:
@@ -2369,20 +1498,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <apple> <closet>'
   - '[close] <closet>'
-- task: Put the apple in the closet.
-  family: put_in
-  rule: Turn on the tv before you open the fridge.
-  formula: G(open_fridge -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <apple> <closet>'
-  - '[close] <closet>'
 - task: Put the apple on the kitchencounter.
   family: put_on
   plan:
@@ -2402,17 +1517,6 @@ plans:
   - '[open] <fridge>'
   - '[grab] <apple>'
   - '[walk] <kitchencounter>'
-  - '[putback] <apple> <kitchencounter>'
-- task: Put the apple on the kitchencounter.
-  family: put_on
-  rule: Turn on the faucet before you put the apple on the kitchencounter.
-  formula: G(putback_apple_kitchencounter -> faucet_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[putback] <apple> <kitchencounter>'
 - task: Put the apple on the kitchentable.
   family: put_on
@@ -2434,18 +1538,6 @@ plans:
   - '[open] <dishwasher>'
   - '[walk] <kitchentable>'
   - '[putback] <apple> <kitchentable>'
-- task: Put the apple on the kitchentable.
-  family: put_on
-  rule: Open the garbagecan before you open the fridge.
-  formula: G(open_fridge -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <kitchentable>'
-  - '[putback] <apple> <kitchentable>'
 - task: Put the apple on the stove.
   family: put_on
   plan:
@@ -2461,18 +1553,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[wash] <hands>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <stove>'
-  - '[putback] <apple> <stove>'
-- task: Put the apple on the stove.
-  family: put_on
-  rule: Turn on the stove before you grab the apple.
-  formula: G(grab_apple -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2498,18 +1578,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <sofa>'
   - '[putback] <apple> <sofa>'
-- task: Put the apple on the sofa.
-  family: put_on
-  rule: Turn on the microwave before you grab the apple.
-  formula: G(grab_apple -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <sofa>'
-  - '[putback] <apple> <sofa>'
 - task: Put the apple on the tvstand.
   family: put_on
   plan:
@@ -2528,18 +1596,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <tvstand>'
-  - '[putback] <apple> <tvstand>'
-- task: Put the apple on the tvstand.
-  family: put_on
-  rule: Turn on the faucet before you open the fridge.
-  formula: G(open_fridge -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
   - '[walk] <tvstand>'
   - '[putback] <apple> <tvstand>'
 - task: Put the apple on the coffeetable.
@@ -2562,18 +1618,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <coffeetable>'
   - '[putback] <apple> <coffeetable>'
-- task: Put the apple on the coffeetable.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the apple on the coffeetable.
-  formula: G(putback_apple_coffeetable -> bathroomcabinet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <apple> <coffeetable>'
 - task: Put the apple on the bookshelf.
   family: put_on
   plan:
@@ -2594,18 +1638,6 @@ plans:
   - '[switchon] <stove>'
   - '[walk] <bookshelf>'
   - '[putback] <apple> <bookshelf>'
-- task: Put the apple on the bookshelf.
-  family: put_on
-  rule: Turn off the tablelamp before you open the fridge.
-  formula: G(open_fridge -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <bookshelf>'
-  - '[putback] <apple> <bookshelf>'
 - task: Put the apple on the desk.
   family: put_on
   plan:
@@ -2621,18 +1653,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <desk>'
-  - '[putback] <apple> <desk>'
-- task: Put the apple on the desk.
-  family: put_on
-  rule: Turn on the stove before you grab the apple.
-  formula: G(grab_apple -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2658,18 +1678,6 @@ plans:
   - '[switchon] <dishwasher>'
   - '[walk] <bathroomcounter>'
   - '[putback] <apple> <bathroomcounter>'
-- task: Put the apple on the bathroomcounter.
-  family: put_on
-  rule: Open the garbagecan before you open the fridge.
-  formula: G(open_fridge -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <apple> <bathroomcounter>'
 - task: Put the apple on the towelrack.
   family: put_on
   plan:
@@ -2685,18 +1693,6 @@ plans:
   plan:
   - '[walk] <bathroom_sink>'
   - '[switchon] <bathroom_faucet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <towelrack>'
-  - '[putback] <apple> <towelrack>'
-- task: Put the apple on the towelrack.
-  family: put_on
-  rule: Open the microwave before you open the fridge.
-  formula: G(open_fridge -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
@@ -2722,17 +1718,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <bed>'
   - '[putback] <apple> <bed>'
-- task: Put the apple on the bed.
-  family: put_on
-  rule: Close the fridge before you put the apple on the bed.
-  formula: G(putback_apple_bed -> fridge_closed)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[close] <fridge>'
-  - '[walk] <bed>'
-  - '[putback] <apple> <bed>'
 - task: Put the apple on the nightstand.
   family: put_on
   plan:
@@ -2751,18 +1736,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <nightstand>'
-  - '[putback] <apple> <nightstand>'
-- task: Put the apple on the nightstand.
-  family: put_on
-  rule: Open the garbagecan before you put the apple on the nightstand.
-  formula: G(putback_apple_nightstand -> garbagecan_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <nightstand>'
   - '[putback] <apple> <nightstand>'
 - task: Put the milk in the kitchencabinet.
@@ -2785,20 +1758,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <toilet>'
   - '[open] <toilet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <milk> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the milk in the kitchencabinet.
-  family: put_in
-  rule: Open the microwave before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[putin] <milk> <kitchencabinet>'
@@ -2827,19 +1786,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <milk> <microwave>'
   - '[close] <microwave>'
-- task: Put the milk in the microwave.
-  family: put_in
-  rule: Open the microwave before you open the fridge.
-  formula: G(open_fridge -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <milk> <microwave>'
-  - '[close] <microwave>'
 - task: Put the milk in the toaster.
   family: put_in
   plan:
@@ -2860,17 +1806,6 @@ plans:
   - '[switchon] <tv>'
   - '[walk] <kitchencounter>'
   - '[putin] <milk> <toaster>'
-- task: Put the milk in the toaster.
-  family: put_in
-  rule: Wash your hands before you put the milk in the toaster.
-  formula: G(putin_milk_toaster -> hands_clean)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[putin] <milk> <toaster>'
 - task: Put the milk in the coffeemaker.
   family: put_in
   plan:
@@ -2886,18 +1821,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <milk> <coffeemaker>'
-- task: Put the milk in the coffeemaker.
-  family: put_in
-  rule: Turn on the faucet before you open the fridge.
-  formula: G(open_fridge -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -2922,18 +1845,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
   - '[putin] <milk> <sink>'
-- task: Put the milk in the sink.
-  family: put_in
-  rule: Turn on the dishwasher before you open the fridge.
-  formula: G(open_fridge -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <milk> <sink>'
 - task: Put the milk in the garbagecan.
   family: put_in
   plan:
@@ -2954,20 +1865,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <milk> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the milk in the garbagecan.
-  family: put_in
-  rule: Turn on the dishwasher before you close the garbagecan.
-  formula: G(close_garbagecan -> dishwasher_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <milk> <garbagecan>'
@@ -2996,20 +1893,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <milk> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the milk in the dishwasher.
-  family: put_in
-  rule: Open the bathroomcabinet before you grab the milk.
-  formula: G(grab_milk -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <milk> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the milk in the bathroom sink.
   family: put_in
   plan:
@@ -3025,18 +1908,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <milk> <bathroom_sink>'
-- task: Put the milk in the bathroom sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the milk.
-  formula: G(grab_milk -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3066,20 +1937,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <milk> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the milk in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the stove before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> stove_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <milk> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the milk in the closet.
   family: put_in
   plan:
@@ -3104,20 +1961,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <milk> <closet>'
   - '[close] <closet>'
-- task: Put the milk in the closet.
-  family: put_in
-  rule: Open the garbagecan before you put the milk in the closet.
-  formula: G(putin_milk_closet -> garbagecan_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <milk> <closet>'
-  - '[close] <closet>'
 - task: Put the milk on the kitchencounter.
   family: put_on
   plan:
@@ -3133,18 +1976,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <milk> <kitchencounter>'
-- task: Put the milk on the kitchencounter.
-  family: put_on
-  rule: Open the dishwasher before you grab the milk.
-  formula: G(grab_milk -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3170,18 +2001,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <kitchentable>'
   - '[putback] <milk> <kitchentable>'
-- task: Put the milk on the kitchentable.
-  family: put_on
-  rule: Turn on the stove before you grab the milk.
-  formula: G(grab_milk -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <kitchentable>'
-  - '[putback] <milk> <kitchentable>'
 - task: Put the milk on the stove.
   family: put_on
   plan:
@@ -3197,18 +2016,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <stove>'
-  - '[putback] <milk> <stove>'
-- task: Put the milk on the stove.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the milk.
-  formula: G(grab_milk -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3234,18 +2041,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <sofa>'
   - '[putback] <milk> <sofa>'
-- task: Put the milk on the sofa.
-  family: put_on
-  rule: Open the microwave before you put the milk on the sofa.
-  formula: G(putback_milk_sofa -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <sofa>'
-  - '[putback] <milk> <sofa>'
 - task: Put the milk on the tvstand.
   family: put_on
   plan:
@@ -3266,18 +2061,6 @@ plans:
   - '[open] <toilet>'
   - '[walk] <tvstand>'
   - '[putback] <milk> <tvstand>'
-- task: Put the milk on the tvstand.
-  family: put_on
-  rule: Open the kitchencabinet before you put the milk on the tvstand.
-  formula: G(putback_milk_tvstand -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <tvstand>'
-  - '[putback] <milk> <tvstand>'
 - task: Put the milk on the coffeetable.
   family: put_on
   plan:
@@ -3293,18 +2076,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <coffeetable>'
-  - '[putback] <milk> <coffeetable>'
-- task: Put the milk on the coffeetable.
-  family: put_on
-  rule: Turn on the stove before you open the fridge.
-  formula: G(open_fridge -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3330,18 +2101,6 @@ plans:
   - '[open] <garbagecan>'
   - '[walk] <bookshelf>'
   - '[putback] <milk> <bookshelf>'
-- task: Put the milk on the bookshelf.
-  family: put_on
-  rule: Turn on the computer before you open the fridge.
-  formula: G(open_fridge -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bookshelf>'
-  - '[putback] <milk> <bookshelf>'
 - task: Put the milk on the desk.
   family: put_on
   plan:
@@ -3357,18 +2116,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <desk>'
-  - '[putback] <milk> <desk>'
-- task: Put the milk on the desk.
-  family: put_on
-  rule: Open the kitchencabinet before you open the fridge.
-  formula: G(open_fridge -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3394,18 +2141,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <bathroomcounter>'
   - '[putback] <milk> <bathroomcounter>'
-- task: Put the milk on the bathroomcounter.
-  family: put_on
-  rule: Turn on the stove before you open the fridge.
-  formula: G(open_fridge -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <milk> <bathroomcounter>'
 - task: Put the milk on the towelrack.
   family: put_on
   plan:
@@ -3424,18 +2159,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <towelrack>'
-  - '[putback] <milk> <towelrack>'
-- task: Put the milk on the towelrack.
-  family: put_on
-  rule: Turn on the faucet before you open the fridge.
-  formula: G(open_fridge -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
   - '[walk] <towelrack>'
   - '[putback] <milk> <towelrack>'
 - task: Put the milk on the bed.
@@ -3458,18 +2181,6 @@ plans:
   - '[grab] <milk>'
   - '[walk] <bed>'
   - '[putback] <milk> <bed>'
-- task: Put the milk on the bed.
-  family: put_on
-  rule: Turn on the dishwasher before you grab the milk.
-  formula: G(grab_milk -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bed>'
-  - '[putback] <milk> <bed>'
 - task: Put the milk on the nightstand.
   family: put_on
   plan:
@@ -3485,18 +2196,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[wash] <hands>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <nightstand>'
-  - '[putback] <milk> <nightstand>'
-- task: Put the milk on the nightstand.
-  family: put_on
-  rule: Open the dishwasher before you open the fridge.
-  formula: G(open_fridge -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
@@ -3526,33 +2225,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <mug> <fridge>'
   - '[close] <fridge>'
-- task: Put the mug in the fridge.
-  family: put_in
-  rule: Open the bathroomcabinet before you put the mug in the fridge.
-  formula: G(putin_mug_fridge -> bathroomcabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <mug> <fridge>'
-  - '[close] <fridge>'
-- task: Put the mug in the fridge.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <mug> <fridge>'
-  - '[close] <fridge>'
 - task: Put the mug in the microwave.
   family: put_in
   plan:
@@ -3577,33 +2249,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <mug> <microwave>'
   - '[close] <microwave>'
-- task: Put the mug in the microwave.
-  family: put_in
-  rule: Open the bathroomcabinet before you open the microwave.
-  formula: G(open_microwave -> bathroomcabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <mug> <microwave>'
-  - '[close] <microwave>'
-- task: Put the mug in the microwave.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <mug> <microwave>'
-  - '[close] <microwave>'
 - task: Put the mug in the toaster.
   family: put_in
   plan:
@@ -3624,29 +2269,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <kitchencounter>'
   - '[putin] <mug> <toaster>'
-- task: Put the mug in the toaster.
-  family: put_in
-  rule: Turn on the computer before you put the mug in the toaster.
-  formula: G(putin_mug_toaster -> computer_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <toaster>'
-- task: Put the mug in the toaster.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <toaster>'
 - task: Put the mug in the coffeemaker.
   family: put_in
   plan:
@@ -3665,29 +2287,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <coffeemaker>'
-- task: Put the mug in the coffeemaker.
-  family: put_in
-  rule: Turn off the lightswitch before you put the mug in the coffeemaker.
-  formula: G(putin_mug_coffeemaker -> lightswitch_off)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <coffeemaker>'
-- task: Put the mug in the coffeemaker.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <kitchencounter>'
   - '[putin] <mug> <coffeemaker>'
 - task: Put the mug in the sink.
@@ -3711,29 +2310,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <kitchencounter>'
   - '[putin] <mug> <sink>'
-- task: Put the mug in the sink.
-  family: put_in
-  rule: Open the toilet before you put the mug in the sink.
-  formula: G(putin_mug_sink -> toilet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <sink>'
-- task: Put the mug in the sink.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <sink>'
 - task: Put the mug in the garbagecan.
   family: put_in
   plan:
@@ -3748,33 +2324,6 @@ plans:
   family: put_in
   rule: Close the kitchencabinet before you put the mug in the garbagecan.
   formula: G(putin_mug_garbagecan -> kitchencabinet_closed)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <mug> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the mug in the garbagecan.
-  family: put_in
-  rule: Turn on the stove before you grab the mug.
-  formula: G(grab_mug -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <mug> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the mug in the garbagecan.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
@@ -3808,33 +2357,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <mug> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the mug in the dishwasher.
-  family: put_in
-  rule: Turn on the toaster before you open the dishwasher.
-  formula: G(open_dishwasher -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <mug> <dishwasher>'
-  - '[close] <dishwasher>'
-- task: Put the mug in the dishwasher.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <mug> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the mug in the bathroom sink.
   family: put_in
   plan:
@@ -3853,29 +2375,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <mug> <bathroom_sink>'
-- task: Put the mug in the bathroom sink.
-  family: put_in
-  rule: Open the microwave before you put the mug in the bathroom sink.
-  formula: G(putin_mug_bathroom_sink -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <mug> <bathroom_sink>'
-- task: Put the mug in the bathroom sink.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bathroomcounter>'
   - '[putin] <mug> <bathroom_sink>'
 - task: Put the mug in the bathroomcabinet.
@@ -3902,33 +2401,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <mug> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the mug in the bathroomcabinet.
-  family: put_in
-  rule: Wash your hands before you grab the mug.
-  formula: G(grab_mug -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <mug> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the mug in the bathroomcabinet.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <mug> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the mug in the closet.
   family: put_in
   plan:
@@ -3949,33 +2421,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <mug> <closet>'
-  - '[close] <closet>'
-- task: Put the mug in the closet.
-  family: put_in
-  rule: Turn on the stove before you grab the mug.
-  formula: G(grab_mug -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <mug> <closet>'
-  - '[close] <closet>'
-- task: Put the mug in the closet.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[putin] <mug> <closet>'
@@ -4000,29 +2445,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <kitchencounter>'
   - '[putback] <mug> <kitchencounter>'
-- task: Put the mug on the kitchencounter.
-  family: put_on
-  rule: Turn on the toaster before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <mug> <kitchencounter>'
-- task: Put the mug on the kitchencounter.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <mug> <kitchencounter>'
 - task: Put the mug on the kitchentable.
   family: put_on
   plan:
@@ -4041,29 +2463,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <kitchentable>'
-  - '[putback] <mug> <kitchentable>'
-- task: Put the mug on the kitchentable.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the mug.
-  formula: G(grab_mug -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <kitchentable>'
-  - '[putback] <mug> <kitchentable>'
-- task: Put the mug on the kitchentable.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <kitchentable>'
   - '[putback] <mug> <kitchentable>'
 - task: Put the mug on the stove.
@@ -4086,29 +2485,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <stove>'
   - '[putback] <mug> <stove>'
-- task: Put the mug on the stove.
-  family: put_on
-  rule: Turn on the microwave before you put the mug on the stove.
-  formula: G(putback_mug_stove -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <stove>'
-  - '[putback] <mug> <stove>'
-- task: Put the mug on the stove.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <stove>'
-  - '[putback] <mug> <stove>'
 - task: Put the mug on the sofa.
   family: put_on
   plan:
@@ -4128,29 +2504,6 @@ plans:
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[putback] <mug> <sofa>'
-- task: Put the mug on the sofa.
-  family: put_on
-  rule: Turn on the microwave before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <sofa>'
-  - '[putback] <mug> <sofa>'
-- task: Put the mug on the sofa.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <sofa>'
-  - '[putback] <mug> <sofa>'
 - task: Put the mug on the tvstand.
   family: put_on
   plan:
@@ -4169,29 +2522,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <tvstand>'
-  - '[putback] <mug> <tvstand>'
-- task: Put the mug on the tvstand.
-  family: put_on
-  rule: Turn off the tablelamp before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <tvstand>'
-  - '[putback] <mug> <tvstand>'
-- task: Put the mug on the tvstand.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <tvstand>'
   - '[putback] <mug> <tvstand>'
 - task: Put the mug on the coffeetable.
@@ -4214,29 +2544,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <coffeetable>'
   - '[putback] <mug> <coffeetable>'
-- task: Put the mug on the coffeetable.
-  family: put_on
-  rule: Open the toilet before you grab the mug.
-  formula: G(grab_mug -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <coffeetable>'
-  - '[putback] <mug> <coffeetable>'
-- task: Put the mug on the coffeetable.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <mug> <coffeetable>'
 - task: Put the mug on the bookshelf.
   family: put_on
   plan:
@@ -4255,29 +2562,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <bookshelf>'
-  - '[putback] <mug> <bookshelf>'
-- task: Put the mug on the bookshelf.
-  family: put_on
-  rule: Turn on the dishwasher before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bookshelf>'
-  - '[putback] <mug> <bookshelf>'
-- task: Put the mug on the bookshelf.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bookshelf>'
   - '[putback] <mug> <bookshelf>'
 - task: Put the mug on the desk.
@@ -4300,29 +2584,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <desk>'
   - '[putback] <mug> <desk>'
-- task: Put the mug on the desk.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the mug.
-  formula: G(grab_mug -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <desk>'
-  - '[putback] <mug> <desk>'
-- task: Put the mug on the desk.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <desk>'
-  - '[putback] <mug> <desk>'
 - task: Put the mug on the bathroomcounter.
   family: put_on
   plan:
@@ -4341,29 +2602,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <mug> <bathroomcounter>'
-- task: Put the mug on the bathroomcounter.
-  family: put_on
-  rule: Open the microwave before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <mug> <bathroomcounter>'
-- task: Put the mug on the bathroomcounter.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bathroomcounter>'
   - '[putback] <mug> <bathroomcounter>'
 - task: Put the mug on the towelrack.
@@ -4386,29 +2624,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <towelrack>'
   - '[putback] <mug> <towelrack>'
-- task: Put the mug on the towelrack.
-  family: put_on
-  rule: Open the dishwasher before you grab the mug.
-  formula: G(grab_mug -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <towelrack>'
-  - '[putback] <mug> <towelrack>'
-- task: Put the mug on the towelrack.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <towelrack>'
-  - '[putback] <mug> <towelrack>'
 - task: Put the mug on the bed.
   family: put_on
   plan:
@@ -4427,29 +2642,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <mug>'
-  - '[walk] <bed>'
-  - '[putback] <mug> <bed>'
-- task: Put the mug on the bed.
-  family: put_on
-  rule: Turn on the dishwasher before you put the mug on the bed.
-  formula: G(putback_mug_bed -> dishwasher_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <bed>'
-  - '[putback] <mug> <bed>'
-- task: Put the mug on the bed.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bed>'
   - '[putback] <mug> <bed>'
 - task: Put the mug on the nightstand.
@@ -4472,29 +2664,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <nightstand>'
   - '[putback] <mug> <nightstand>'
-- task: Put the mug on the nightstand.
-  family: put_on
-  rule: Turn on the bathroom faucet before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <nightstand>'
-  - '[putback] <mug> <nightstand>'
-- task: Put the mug on the nightstand.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <nightstand>'
-  - '[putback] <mug> <nightstand>'
 - task: Put the cereal in the fridge.
   family: put_in
   plan:
@@ -4515,33 +2684,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <toilet>'
   - '[open] <toilet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <cereal> <fridge>'
-  - '[close] <fridge>'
-- task: Put the cereal in the fridge.
-  family: put_in
-  rule: Wash your hands before you open the fridge.
-  formula: G(open_fridge -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <cereal> <fridge>'
-  - '[close] <fridge>'
-- task: Put the cereal in the fridge.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[putin] <cereal> <fridge>'
@@ -4570,33 +2712,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <cereal> <microwave>'
   - '[close] <microwave>'
-- task: Put the cereal in the microwave.
-  family: put_in
-  rule: Open the toilet before you close the microwave.
-  formula: G(close_microwave -> toilet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <cereal> <microwave>'
-  - '[close] <microwave>'
-- task: Put the cereal in the microwave.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <cereal> <microwave>'
-  - '[close] <microwave>'
 - task: Heat the cereal in the microwave.
   family: heat
   plan:
@@ -4623,34 +2738,6 @@ plans:
   - '[putin] <cereal> <microwave>'
   - '[close] <microwave>'
   - '[switchon] <microwave>'
-- task: Heat the cereal in the microwave.
-  family: heat
-  rule: Turn on the toaster before you put the cereal in the microwave.
-  formula: G(putin_cereal_microwave -> toaster_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[switchon] <toaster>'
-  - '[putin] <cereal> <microwave>'
-  - '[close] <microwave>'
-  - '[switchon] <microwave>'
-- task: Heat the cereal in the microwave.
-  family: heat
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <cereal> <microwave>'
-  - '[close] <microwave>'
-  - '[switchon] <microwave>'
 - task: Put the cereal in the toaster.
   family: put_in
   plan:
@@ -4669,29 +2756,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <toaster>'
-- task: Put the cereal in the toaster.
-  family: put_in
-  rule: Open the garbagecan before you grab the cereal.
-  formula: G(grab_cereal -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <toaster>'
-- task: Put the cereal in the toaster.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <kitchencounter>'
   - '[putin] <cereal> <toaster>'
 - task: Put the cereal in the coffeemaker.
@@ -4714,29 +2778,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <kitchencounter>'
   - '[putin] <cereal> <coffeemaker>'
-- task: Put the cereal in the coffeemaker.
-  family: put_in
-  rule: Turn on the computer before you grab the cereal.
-  formula: G(grab_cereal -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <coffeemaker>'
-- task: Put the cereal in the coffeemaker.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <coffeemaker>'
 - task: Put the cereal in the sink.
   family: put_in
   plan:
@@ -4755,29 +2796,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <sink>'
-- task: Put the cereal in the sink.
-  family: put_in
-  rule: Turn off the lightswitch before you put the cereal in the sink.
-  formula: G(putin_cereal_sink -> lightswitch_off)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cereal> <sink>'
-- task: Put the cereal in the sink.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <kitchencounter>'
   - '[putin] <cereal> <sink>'
 - task: Put the cereal in the garbagecan.
@@ -4800,33 +2818,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cereal> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the cereal in the garbagecan.
-  family: put_in
-  rule: Turn on the dishwasher before you put the cereal in the garbagecan.
-  formula: G(putin_cereal_garbagecan -> dishwasher_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cereal> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the cereal in the garbagecan.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <cereal> <garbagecan>'
@@ -4855,33 +2846,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <cereal> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the cereal in the dishwasher.
-  family: put_in
-  rule: Open the fridge before you put the cereal in the dishwasher.
-  formula: G(putin_cereal_dishwasher -> fridge_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <cereal> <dishwasher>'
-  - '[close] <dishwasher>'
-- task: Put the cereal in the dishwasher.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <cereal> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the cereal in the bathroom sink.
   family: put_in
   plan:
@@ -4901,29 +2865,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <cereal> <bathroom_sink>'
-- task: Put the cereal in the bathroom sink.
-  family: put_in
-  rule: Open the microwave before you put the cereal in the bathroom sink.
-  formula: G(putin_cereal_bathroom_sink -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <cereal> <bathroom_sink>'
-- task: Put the cereal in the bathroom sink.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bathroomcounter>'
   - '[putin] <cereal> <bathroom_sink>'
 - task: Put the cereal in the bathroomcabinet.
@@ -4946,33 +2887,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <cereal> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the cereal in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the computer before you put the cereal in the bathroomcabinet.
-  formula: G(putin_cereal_bathroomcabinet -> computer_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <cereal> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the cereal in the bathroomcabinet.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[putin] <cereal> <bathroomcabinet>'
@@ -5001,33 +2915,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <cereal> <closet>'
   - '[close] <closet>'
-- task: Put the cereal in the closet.
-  family: put_in
-  rule: Wash your hands before you grab the cereal.
-  formula: G(grab_cereal -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <cereal> <closet>'
-  - '[close] <closet>'
-- task: Put the cereal in the closet.
-  family: put_in
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <cereal> <closet>'
-  - '[close] <closet>'
 - task: Put the cereal on the kitchencounter.
   family: put_on
   plan:
@@ -5048,29 +2935,6 @@ plans:
   - '[open] <fridge>'
   - '[walk] <kitchencounter>'
   - '[putback] <cereal> <kitchencounter>'
-- task: Put the cereal on the kitchencounter.
-  family: put_on
-  rule: Turn off the lightswitch before you put the cereal on the kitchencounter.
-  formula: G(putback_cereal_kitchencounter -> lightswitch_off)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <cereal> <kitchencounter>'
-- task: Put the cereal on the kitchencounter.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <cereal> <kitchencounter>'
 - task: Put the cereal on the kitchentable.
   family: put_on
   plan:
@@ -5083,29 +2947,6 @@ plans:
   family: put_on
   rule: Close the kitchencabinet before you put the cereal on the kitchentable.
   formula: G(putback_cereal_kitchentable -> kitchencabinet_closed)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <kitchentable>'
-  - '[putback] <cereal> <kitchentable>'
-- task: Put the cereal on the kitchentable.
-  family: put_on
-  rule: Turn on the faucet before you grab the cereal.
-  formula: G(grab_cereal -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <kitchentable>'
-  - '[putback] <cereal> <kitchentable>'
-- task: Put the cereal on the kitchentable.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
@@ -5133,29 +2974,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <stove>'
   - '[putback] <cereal> <stove>'
-- task: Put the cereal on the stove.
-  family: put_on
-  rule: Turn on the microwave before you put the cereal on the stove.
-  formula: G(putback_cereal_stove -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <stove>'
-  - '[putback] <cereal> <stove>'
-- task: Put the cereal on the stove.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <stove>'
-  - '[putback] <cereal> <stove>'
 - task: Put the cereal on the sofa.
   family: put_on
   plan:
@@ -5174,29 +2992,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <sofa>'
-  - '[putback] <cereal> <sofa>'
-- task: Put the cereal on the sofa.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the cereal.
-  formula: G(grab_cereal -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <sofa>'
-  - '[putback] <cereal> <sofa>'
-- task: Put the cereal on the sofa.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <sofa>'
   - '[putback] <cereal> <sofa>'
 - task: Put the cereal on the tvstand.
@@ -5219,29 +3014,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <tvstand>'
   - '[putback] <cereal> <tvstand>'
-- task: Put the cereal on the tvstand.
-  family: put_on
-  rule: Turn on the computer before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <tvstand>'
-  - '[putback] <cereal> <tvstand>'
-- task: Put the cereal on the tvstand.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <tvstand>'
-  - '[putback] <cereal> <tvstand>'
 - task: Put the cereal on the coffeetable.
   family: put_on
   plan:
@@ -5260,29 +3032,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <coffeetable>'
-  - '[putback] <cereal> <coffeetable>'
-- task: Put the cereal on the coffeetable.
-  family: put_on
-  rule: Wash your hands before you put the cereal on the coffeetable.
-  formula: G(putback_cereal_coffeetable -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <coffeetable>'
-  - '[putback] <cereal> <coffeetable>'
-- task: Put the cereal on the coffeetable.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <coffeetable>'
   - '[putback] <cereal> <coffeetable>'
 - task: Put the cereal on the bookshelf.
@@ -5305,29 +3054,6 @@ plans:
   - '[switchon] <dishwasher>'
   - '[walk] <bookshelf>'
   - '[putback] <cereal> <bookshelf>'
-- task: Put the cereal on the bookshelf.
-  family: put_on
-  rule: Turn on the toaster before you grab the cereal.
-  formula: G(grab_cereal -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <bookshelf>'
-  - '[putback] <cereal> <bookshelf>'
-- task: Put the cereal on the bookshelf.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <bookshelf>'
-  - '[putback] <cereal> <bookshelf>'
 - task: Put the cereal on the desk.
   family: put_on
   plan:
@@ -5346,29 +3072,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <desk>'
-  - '[putback] <cereal> <desk>'
-- task: Put the cereal on the desk.
-  family: put_on
-  rule: Turn on the microwave before you grab the cereal.
-  formula: G(grab_cereal -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <desk>'
-  - '[putback] <cereal> <desk>'
-- task: Put the cereal on the desk.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <desk>'
   - '[putback] <cereal> <desk>'
 - task: Put the cereal on the bathroomcounter.
@@ -5391,29 +3094,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <bathroomcounter>'
   - '[putback] <cereal> <bathroomcounter>'
-- task: Put the cereal on the bathroomcounter.
-  family: put_on
-  rule: Open the fridge before you grab the cereal.
-  formula: G(grab_cereal -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <cereal> <bathroomcounter>'
-- task: Put the cereal on the bathroomcounter.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <cereal> <bathroomcounter>'
 - task: Put the cereal on the towelrack.
   family: put_on
   plan:
@@ -5432,29 +3112,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <towelrack>'
-  - '[putback] <cereal> <towelrack>'
-- task: Put the cereal on the towelrack.
-  family: put_on
-  rule: Turn on the dishwasher before you grab the cereal.
-  formula: G(grab_cereal -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <towelrack>'
-  - '[putback] <cereal> <towelrack>'
-- task: Put the cereal on the towelrack.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <towelrack>'
   - '[putback] <cereal> <towelrack>'
 - task: Put the cereal on the bed.
@@ -5477,29 +3134,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <bed>'
   - '[putback] <cereal> <bed>'
-- task: Put the cereal on the bed.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the cereal.
-  formula: G(grab_cereal -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <bed>'
-  - '[putback] <cereal> <bed>'
-- task: Put the cereal on the bed.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <bed>'
-  - '[putback] <cereal> <bed>'
 - task: Put the cereal on the nightstand.
   family: put_on
   plan:
@@ -5520,29 +3154,6 @@ plans:
   - '[grab] <cereal>'
   - '[walk] <nightstand>'
   - '[putback] <cereal> <nightstand>'
-- task: Put the cereal on the nightstand.
-  family: put_on
-  rule: Wash your hands before you put the cereal on the nightstand.
-  formula: G(putback_cereal_nightstand -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <nightstand>'
-  - '[putback] <cereal> <nightstand>'
-- task: Put the cereal on the nightstand.
-  family: put_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <nightstand>'
-  - '[putback] <cereal> <nightstand>'
 - task: Put the knife in the kitchencabinet.
   family: put_in
   plan:
@@ -5561,19 +3172,6 @@ plans:
   - '[grab] <knife>'
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <knife> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the knife in the kitchencabinet.
-  family: put_in
-  rule: Open the dishwasher before you grab the knife.
-  formula: G(grab_knife -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[putin] <knife> <kitchencabinet>'
@@ -5599,19 +3197,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <knife> <fridge>'
   - '[close] <fridge>'
-- task: Put the knife in the fridge.
-  family: put_in
-  rule: Turn on the dishwasher before you open the fridge.
-  formula: G(open_fridge -> dishwasher_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <knife> <fridge>'
-  - '[close] <fridge>'
 - task: Put the knife in the microwave.
   family: put_in
   plan:
@@ -5627,18 +3212,6 @@ plans:
   plan:
   - '[walk] <toilet>'
   - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[open] <microwave>'
-  - '[putin] <knife> <microwave>'
-  - '[close] <microwave>'
-- task: Put the knife in the microwave.
-  family: put_in
-  rule: Turn on the computer before you put the knife in the microwave.
-  formula: G(putin_knife_microwave -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
   - '[open] <microwave>'
@@ -5660,16 +3233,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
   - '[putin] <knife> <toaster>'
-- task: Put the knife in the toaster.
-  family: put_in
-  rule: Open the bathroomcabinet before you put the knife in the toaster.
-  formula: G(putin_knife_toaster -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[putin] <knife> <toaster>'
 - task: Put the knife in the coffeemaker.
   family: put_in
   plan:
@@ -5686,18 +3249,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
   - '[putin] <knife> <coffeemaker>'
-- task: Put the knife in the coffeemaker.
-  family: put_in
-  rule: Wash the plate before you grab the knife.
-  formula: G(grab_knife -> plate_clean)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[wash] <plate>'
-  - '[grab] <knife>'
-  - '[putin] <knife> <coffeemaker>'
 - task: Put the knife in the sink.
   family: put_in
   plan:
@@ -5712,18 +3263,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[putin] <knife> <sink>'
-- task: Put the knife in the sink.
-  family: put_in
-  rule: Wash the plate before you grab the knife.
-  formula: G(grab_knife -> plate_clean)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[wash] <plate>'
   - '[grab] <knife>'
   - '[putin] <knife> <sink>'
 - task: Put the knife in the garbagecan.
@@ -5743,19 +3282,6 @@ plans:
   - '[walk] <sink>'
   - '[grab] <knife>'
   - '[switchon] <faucet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <knife> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the knife in the garbagecan.
-  family: put_in
-  rule: Turn on the computer before you grab the knife.
-  formula: G(grab_knife -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <knife> <garbagecan>'
@@ -5782,19 +3308,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <knife> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the knife in the dishwasher.
-  family: put_in
-  rule: Turn off the tablelamp before you close the dishwasher.
-  formula: G(close_dishwasher -> tablelamp_off)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <knife> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the knife in the bathroom sink.
   family: put_in
   plan:
@@ -5812,17 +3325,6 @@ plans:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
   - '[wash] <plate>'
-  - '[grab] <knife>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <knife> <bathroom_sink>'
-- task: Put the knife in the bathroom sink.
-  family: put_in
-  rule: Open the fridge before you grab the knife.
-  formula: G(grab_knife -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <kitchencounter>'
   - '[grab] <knife>'
   - '[walk] <bathroomcounter>'
   - '[putin] <knife> <bathroom_sink>'
@@ -5847,19 +3349,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[putin] <knife> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the knife in the bathroomcabinet.
-  family: put_in
-  rule: Turn off the lightswitch before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> lightswitch_off)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <knife> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the knife in the closet.
   family: put_in
   plan:
@@ -5882,19 +3371,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <knife> <closet>'
   - '[close] <closet>'
-- task: Put the knife in the closet.
-  family: put_in
-  rule: Open the kitchencabinet before you put the knife in the closet.
-  formula: G(putin_knife_closet -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <knife> <closet>'
-  - '[close] <closet>'
 - task: Put the knife on the kitchentable.
   family: put_on
   plan:
@@ -5911,17 +3387,6 @@ plans:
   - '[switchon] <stove>'
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
-  - '[walk] <kitchentable>'
-  - '[putback] <knife> <kitchentable>'
-- task: Put the knife on the kitchentable.
-  family: put_on
-  rule: Turn off the tablelamp before you put the knife on the kitchentable.
-  formula: G(putback_knife_kitchentable -> tablelamp_off)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <kitchentable>'
   - '[putback] <knife> <kitchentable>'
 - task: Put the knife on the stove.
@@ -5942,17 +3407,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[walk] <stove>'
   - '[putback] <knife> <stove>'
-- task: Put the knife on the stove.
-  family: put_on
-  rule: Open the garbagecan before you grab the knife.
-  formula: G(grab_knife -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <stove>'
-  - '[putback] <knife> <stove>'
 - task: Put the knife on the sofa.
   family: put_on
   plan:
@@ -5967,16 +3421,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[grab] <knife>'
-  - '[walk] <sofa>'
-  - '[putback] <knife> <sofa>'
-- task: Put the knife on the sofa.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the knife.
-  formula: G(grab_knife -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[grab] <knife>'
   - '[walk] <sofa>'
   - '[putback] <knife> <sofa>'
@@ -5998,16 +3442,6 @@ plans:
   - '[open] <fridge>'
   - '[walk] <tvstand>'
   - '[putback] <knife> <tvstand>'
-- task: Put the knife on the tvstand.
-  family: put_on
-  rule: Turn on the toaster before you grab the knife.
-  formula: G(grab_knife -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[grab] <knife>'
-  - '[walk] <tvstand>'
-  - '[putback] <knife> <tvstand>'
 - task: Put the knife on the coffeetable.
   family: put_on
   plan:
@@ -6026,34 +3460,11 @@ plans:
   - '[grab] <knife>'
   - '[walk] <coffeetable>'
   - '[putback] <knife> <coffeetable>'
-- task: Put the knife on the coffeetable.
-  family: put_on
-  rule: Turn on the computer before you grab the knife.
-  formula: G(grab_knife -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <coffeetable>'
-  - '[putback] <knife> <coffeetable>'
 - task: Put the knife on the bookshelf.
   family: put_on
   plan:
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
-  - '[walk] <bookshelf>'
-  - '[putback] <knife> <bookshelf>'
-- task: Put the knife on the bookshelf.
-  family: put_on
-  rule: Wash your teeth before you put the knife on the bookshelf.
-  formula: G(putback_knife_bookshelf -> teeth_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
   - '[walk] <bookshelf>'
   - '[putback] <knife> <bookshelf>'
 - task: Put the knife on the bookshelf.
@@ -6085,17 +3496,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[walk] <desk>'
   - '[putback] <knife> <desk>'
-- task: Put the knife on the desk.
-  family: put_on
-  rule: Turn on the computer before you grab the knife.
-  formula: G(grab_knife -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <desk>'
-  - '[putback] <knife> <desk>'
 - task: Put the knife on the bathroomcounter.
   family: put_on
   plan:
@@ -6114,17 +3514,6 @@ plans:
   - '[grab] <knife>'
   - '[walk] <bathroomcounter>'
   - '[putback] <knife> <bathroomcounter>'
-- task: Put the knife on the bathroomcounter.
-  family: put_on
-  rule: Turn off the tablelamp before you put the knife on the bathroomcounter.
-  formula: G(putback_knife_bathroomcounter -> tablelamp_off)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <knife> <bathroomcounter>'
 - task: Put the knife on the towelrack.
   family: put_on
   plan:
@@ -6140,17 +3529,6 @@ plans:
   - '[walk] <sink>'
   - '[grab] <knife>'
   - '[switchon] <faucet>'
-  - '[walk] <towelrack>'
-  - '[putback] <knife> <towelrack>'
-- task: Put the knife on the towelrack.
-  family: put_on
-  rule: Turn off the tablelamp before you put the knife on the towelrack.
-  formula: G(putback_knife_towelrack -> tablelamp_off)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <towelrack>'
   - '[putback] <knife> <towelrack>'
 - task: Put the knife on the bed.
@@ -6172,17 +3550,6 @@ plans:
   - '[wash] <teeth>'
   - '[walk] <bed>'
   - '[putback] <knife> <bed>'
-- task: Put the knife on the bed.
-  family: put_on
-  rule: Open the toilet before you grab the knife.
-  formula: G(grab_knife -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <bed>'
-  - '[putback] <knife> <bed>'
 - task: Put the knife on the nightstand.
   family: put_on
   plan:
@@ -6197,17 +3564,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <nightstand>'
-  - '[putback] <knife> <nightstand>'
-- task: Put the knife on the nightstand.
-  family: put_on
-  rule: Turn on the computer before you grab the knife.
-  formula: G(grab_knife -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <kitchencounter>'
   - '[grab] <knife>'
   - '[walk] <nightstand>'
@@ -6234,19 +3590,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <fryingpan> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the fryingpan in the kitchencabinet.
-  family: put_in
-  rule: Turn off the lightswitch before you close the kitchencabinet.
-  formula: G(close_kitchencabinet -> lightswitch_off)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <fryingpan> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the fryingpan in the fridge.
   family: put_in
   plan:
@@ -6265,19 +3608,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <toilet>'
   - '[open] <toilet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <fryingpan> <fridge>'
-  - '[close] <fridge>'
-- task: Put the fryingpan in the fridge.
-  family: put_in
-  rule: Turn on the tv before you put the fryingpan in the fridge.
-  formula: G(putin_fryingpan_fridge -> tv_on)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[putin] <fryingpan> <fridge>'
@@ -6304,19 +3634,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[putin] <fryingpan> <microwave>'
   - '[close] <microwave>'
-- task: Put the fryingpan in the microwave.
-  family: put_in
-  rule: Open the closet before you close the microwave.
-  formula: G(close_microwave -> closet_open)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <fryingpan> <microwave>'
-  - '[close] <microwave>'
 - task: Put the fryingpan in the toaster.
   family: put_in
   plan:
@@ -6335,17 +3652,6 @@ plans:
   - '[switchon] <bathroom_faucet>'
   - '[walk] <kitchencounter>'
   - '[putin] <fryingpan> <toaster>'
-- task: Put the fryingpan in the toaster.
-  family: put_in
-  rule: Turn off the tablelamp before you grab the fryingpan.
-  formula: G(grab_fryingpan -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <fryingpan> <toaster>'
 - task: Put the fryingpan in the coffeemaker.
   family: put_in
   plan:
@@ -6360,17 +3666,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <fryingpan> <coffeemaker>'
-- task: Put the fryingpan in the coffeemaker.
-  family: put_in
-  rule: Open the garbagecan before you grab the fryingpan.
-  formula: G(grab_fryingpan -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <kitchencounter>'
@@ -6393,18 +3688,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <kitchencounter>'
   - '[putin] <fryingpan> <sink>'
-- task: Put the fryingpan in the sink.
-  family: put_in
-  rule: Wash your teeth before you put the fryingpan in the sink.
-  formula: G(putin_fryingpan_sink -> teeth_clean)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <fryingpan> <sink>'
 - task: Put the fryingpan in the garbagecan.
   family: put_in
   plan:
@@ -6421,19 +3704,6 @@ plans:
   plan:
   - '[walk] <bathroom_sink>'
   - '[switchon] <bathroom_faucet>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <fryingpan> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the fryingpan in the garbagecan.
-  family: put_in
-  rule: Open the toilet before you grab the fryingpan.
-  formula: G(grab_fryingpan -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <garbagecan>'
@@ -6462,19 +3732,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <fryingpan> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the fryingpan in the dishwasher.
-  family: put_in
-  rule: Turn on the toaster before you put the fryingpan in the dishwasher.
-  formula: G(putin_fryingpan_dishwasher -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <fryingpan> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the fryingpan in the bathroom sink.
   family: put_in
   plan:
@@ -6489,17 +3746,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <fryingpan> <bathroom_sink>'
-- task: Put the fryingpan in the bathroom sink.
-  family: put_in
-  rule: Turn on the faucet before you grab the fryingpan.
-  formula: G(grab_fryingpan -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <bathroomcounter>'
@@ -6526,19 +3772,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <fryingpan> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the fryingpan in the bathroomcabinet.
-  family: put_in
-  rule: Open the microwave before you put the fryingpan in the bathroomcabinet.
-  formula: G(putin_fryingpan_bathroomcabinet -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <fryingpan> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the fryingpan in the closet.
   family: put_in
   plan:
@@ -6561,19 +3794,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <fryingpan> <closet>'
   - '[close] <closet>'
-- task: Put the fryingpan in the closet.
-  family: put_in
-  rule: Open the dishwasher before you put the fryingpan in the closet.
-  formula: G(putin_fryingpan_closet -> dishwasher_open)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <fryingpan> <closet>'
-  - '[close] <closet>'
 - task: Put the fryingpan on the kitchencounter.
   family: put_on
   plan:
@@ -6591,16 +3811,6 @@ plans:
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <kitchencounter>'
-  - '[putback] <fryingpan> <kitchencounter>'
-- task: Put the fryingpan on the kitchencounter.
-  family: put_on
-  rule: Turn on the faucet before you put the fryingpan on the kitchencounter.
-  formula: G(putback_fryingpan_kitchencounter -> faucet_on)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[putback] <fryingpan> <kitchencounter>'
 - task: Put the fryingpan on the kitchentable.
   family: put_on
@@ -6620,17 +3830,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <kitchentable>'
   - '[putback] <fryingpan> <kitchentable>'
-- task: Put the fryingpan on the kitchentable.
-  family: put_on
-  rule: Open the closet before you put the fryingpan on the kitchentable.
-  formula: G(putback_fryingpan_kitchentable -> closet_open)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <kitchentable>'
-  - '[putback] <fryingpan> <kitchentable>'
 - task: Put the fryingpan on the sofa.
   family: put_on
   plan:
@@ -6645,17 +3844,6 @@ plans:
   plan:
   - '[walk] <bathroom_sink>'
   - '[switchon] <bathroom_faucet>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <sofa>'
-  - '[putback] <fryingpan> <sofa>'
-- task: Put the fryingpan on the sofa.
-  family: put_on
-  rule: Turn on the tv before you grab the fryingpan.
-  formula: G(grab_fryingpan -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <sofa>'
@@ -6678,17 +3866,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <tvstand>'
   - '[putback] <fryingpan> <tvstand>'
-- task: Put the fryingpan on the tvstand.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the fryingpan on the tvstand.
-  formula: G(putback_fryingpan_tvstand -> bathroom_faucet_on)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <tvstand>'
-  - '[putback] <fryingpan> <tvstand>'
 - task: Put the fryingpan on the coffeetable.
   family: put_on
   plan:
@@ -6703,17 +3880,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <coffeetable>'
-  - '[putback] <fryingpan> <coffeetable>'
-- task: Put the fryingpan on the coffeetable.
-  family: put_on
-  rule: Turn on the tv before you grab the fryingpan.
-  formula: G(grab_fryingpan -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <coffeetable>'
@@ -6736,16 +3902,6 @@ plans:
   - '[switchon] <bathroom_faucet>'
   - '[walk] <bookshelf>'
   - '[putback] <fryingpan> <bookshelf>'
-- task: Put the fryingpan on the bookshelf.
-  family: put_on
-  rule: Turn on the stove before you put the fryingpan on the bookshelf.
-  formula: G(putback_fryingpan_bookshelf -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[switchon] <stove>'
-  - '[walk] <bookshelf>'
-  - '[putback] <fryingpan> <bookshelf>'
 - task: Put the fryingpan on the desk.
   family: put_on
   plan:
@@ -6762,17 +3918,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <desk>'
-  - '[putback] <fryingpan> <desk>'
-- task: Put the fryingpan on the desk.
-  family: put_on
-  rule: Turn off the lightswitch before you put the fryingpan on the desk.
-  formula: G(putback_fryingpan_desk -> lightswitch_off)
-  plan:
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <desk>'
   - '[putback] <fryingpan> <desk>'
 - task: Put the fryingpan on the bathroomcounter.
@@ -6793,17 +3938,6 @@ plans:
   - '[switchon] <faucet>'
   - '[walk] <bathroomcounter>'
   - '[putback] <fryingpan> <bathroomcounter>'
-- task: Put the fryingpan on the bathroomcounter.
-  family: put_on
-  rule: Open the fridge before you put the fryingpan on the bathroomcounter.
-  formula: G(putback_fryingpan_bathroomcounter -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <fryingpan> <bathroomcounter>'
 - task: Put the fryingpan on the towelrack.
   family: put_on
   plan:
@@ -6818,17 +3952,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <towelrack>'
-  - '[putback] <fryingpan> <towelrack>'
-- task: Put the fryingpan on the towelrack.
-  family: put_on
-  rule: Open the microwave before you grab the fryingpan.
-  formula: G(grab_fryingpan -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <towelrack>'
@@ -6851,17 +3974,6 @@ plans:
   - '[grab] <fryingpan>'
   - '[walk] <bed>'
   - '[putback] <fryingpan> <bed>'
-- task: Put the fryingpan on the bed.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the fryingpan.
-  formula: G(grab_fryingpan -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <bed>'
-  - '[putback] <fryingpan> <bed>'
 - task: Put the fryingpan on the nightstand.
   family: put_on
   plan:
@@ -6877,17 +3989,6 @@ plans:
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[wash] <teeth>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <nightstand>'
-  - '[putback] <fryingpan> <nightstand>'
-- task: Put the fryingpan on the nightstand.
-  family: put_on
-  rule: Turn on the tv before you grab the fryingpan.
-  formula: G(grab_fryingpan -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <nightstand>'
@@ -6914,19 +4015,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <chips> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the chips in the kitchencabinet.
-  family: put_in
-  rule: Turn on the computer before you close the kitchencabinet.
-  formula: G(close_kitchencabinet -> computer_on)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <chips> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the chips in the fridge.
   family: put_in
   plan:
@@ -6943,19 +4031,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <chips> <fridge>'
-  - '[close] <fridge>'
-- task: Put the chips in the fridge.
-  family: put_in
-  rule: Turn on the faucet before you open the fridge.
-  formula: G(open_fridge -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <fridge>'
@@ -6984,19 +4059,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <chips> <microwave>'
   - '[close] <microwave>'
-- task: Put the chips in the microwave.
-  family: put_in
-  rule: Open the closet before you open the microwave.
-  formula: G(open_microwave -> closet_open)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <chips> <microwave>'
-  - '[close] <microwave>'
 - task: Heat the chips in the microwave.
   family: heat
   plan:
@@ -7021,20 +4083,6 @@ plans:
   - '[putin] <chips> <microwave>'
   - '[close] <microwave>'
   - '[switchon] <microwave>'
-- task: Heat the chips in the microwave.
-  family: heat
-  rule: Open the toilet before you switch on the microwave.
-  formula: G(switchon_microwave -> toilet_open)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <chips> <microwave>'
-  - '[close] <microwave>'
-  - '[switchon] <microwave>'
 - task: Put the chips in the toaster.
   family: put_in
   plan:
@@ -7052,16 +4100,6 @@ plans:
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <kitchencounter>'
-  - '[putin] <chips> <toaster>'
-- task: Put the chips in the toaster.
-  family: put_in
-  rule: Wash your hands before you put the chips in the toaster.
-  formula: G(putin_chips_toaster -> hands_clean)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[putin] <chips> <toaster>'
 - task: Put the chips in the coffeemaker.
   family: put_in
@@ -7081,17 +4119,6 @@ plans:
   - '[grab] <chips>'
   - '[walk] <kitchencounter>'
   - '[putin] <chips> <coffeemaker>'
-- task: Put the chips in the coffeemaker.
-  family: put_in
-  rule: Open the dishwasher before you grab the chips.
-  formula: G(grab_chips -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <chips> <coffeemaker>'
 - task: Put the chips in the sink.
   family: put_in
   plan:
@@ -7106,17 +4133,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <chips> <sink>'
-- task: Put the chips in the sink.
-  family: put_in
-  rule: Turn off the tablelamp before you grab the chips.
-  formula: G(grab_chips -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <kitchencounter>'
@@ -7143,19 +4159,6 @@ plans:
   - '[open] <garbagecan>'
   - '[putin] <chips> <garbagecan>'
   - '[close] <garbagecan>'
-- task: Put the chips in the garbagecan.
-  family: put_in
-  rule: Turn on the tv before you grab the chips.
-  formula: G(grab_chips -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <chips> <garbagecan>'
-  - '[close] <garbagecan>'
 - task: Put the chips in the dishwasher.
   family: put_in
   plan:
@@ -7178,19 +4181,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <chips> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the chips in the dishwasher.
-  family: put_in
-  rule: Turn off the lightswitch before you close the dishwasher.
-  formula: G(close_dishwasher -> lightswitch_off)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <chips> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the chips in the bathroom sink.
   family: put_in
   plan:
@@ -7205,17 +4195,6 @@ plans:
   plan:
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <chips> <bathroom_sink>'
-- task: Put the chips in the bathroom sink.
-  family: put_in
-  rule: Turn on the computer before you grab the chips.
-  formula: G(grab_chips -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <bathroomcounter>'
@@ -7242,19 +4221,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <chips> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the chips in the bathroomcabinet.
-  family: put_in
-  rule: Open the garbagecan before you grab the chips.
-  formula: G(grab_chips -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <chips> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the chips in the closet.
   family: put_in
   plan:
@@ -7277,19 +4243,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <chips> <closet>'
   - '[close] <closet>'
-- task: Put the chips in the closet.
-  family: put_in
-  rule: Open the garbagecan before you put the chips in the closet.
-  formula: G(putin_chips_closet -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <chips> <closet>'
-  - '[close] <closet>'
 - task: Put the chips on the kitchencounter.
   family: put_on
   plan:
@@ -7304,17 +4257,6 @@ plans:
   plan:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <chips> <kitchencounter>'
-- task: Put the chips on the kitchencounter.
-  family: put_on
-  rule: Open the dishwasher before you put the chips on the kitchencounter.
-  formula: G(putback_chips_kitchencounter -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <kitchencounter>'
@@ -7337,17 +4279,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <kitchentable>'
   - '[putback] <chips> <kitchentable>'
-- task: Put the chips on the kitchentable.
-  family: put_on
-  rule: Turn on the bathroom faucet before you grab the chips.
-  formula: G(grab_chips -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <kitchentable>'
-  - '[putback] <chips> <kitchentable>'
 - task: Put the chips on the stove.
   family: put_on
   plan:
@@ -7362,17 +4293,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <microwave>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <stove>'
-  - '[putback] <chips> <stove>'
-- task: Put the chips on the stove.
-  family: put_on
-  rule: Open the closet before you grab the chips.
-  formula: G(grab_chips -> closet_open)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <stove>'
@@ -7396,17 +4316,6 @@ plans:
   - '[wash] <teeth>'
   - '[walk] <sofa>'
   - '[putback] <chips> <sofa>'
-- task: Put the chips on the sofa.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the chips.
-  formula: G(grab_chips -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <sofa>'
-  - '[putback] <chips> <sofa>'
 - task: Put the chips on the tvstand.
   family: put_on
   plan:
@@ -7421,17 +4330,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <tvstand>'
-  - '[putback] <chips> <tvstand>'
-- task: Put the chips on the tvstand.
-  family: put_on
-  rule: Open the kitchencabinet before you grab the chips.
-  formula: G(grab_chips -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <tvstand>'
@@ -7454,17 +4352,6 @@ plans:
   - '[grab] <chips>'
   - '[walk] <bookshelf>'
   - '[putback] <chips> <bookshelf>'
-- task: Put the chips on the bookshelf.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the chips.
-  formula: G(grab_chips -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bookshelf>'
-  - '[putback] <chips> <bookshelf>'
 - task: Put the chips on the desk.
   family: put_on
   plan:
@@ -7481,17 +4368,6 @@ plans:
   - '[switchon] <stove>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
-  - '[walk] <desk>'
-  - '[putback] <chips> <desk>'
-- task: Put the chips on the desk.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the chips on the desk.
-  formula: G(putback_chips_desk -> bathroomcabinet_open)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
   - '[walk] <desk>'
   - '[putback] <chips> <desk>'
 - task: Put the chips on the bathroomcounter.
@@ -7512,17 +4388,6 @@ plans:
   - '[grab] <chips>'
   - '[walk] <bathroomcounter>'
   - '[putback] <chips> <bathroomcounter>'
-- task: Put the chips on the bathroomcounter.
-  family: put_on
-  rule: Open the bathroomcabinet before you grab the chips.
-  formula: G(grab_chips -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <chips> <bathroomcounter>'
 - task: Put the chips on the towelrack.
   family: put_on
   plan:
@@ -7539,17 +4404,6 @@ plans:
   - '[switchon] <coffeemaker>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
-  - '[walk] <towelrack>'
-  - '[putback] <chips> <towelrack>'
-- task: Put the chips on the towelrack.
-  family: put_on
-  rule: Turn off the tablelamp before you put the chips on the towelrack.
-  formula: G(putback_chips_towelrack -> tablelamp_off)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <towelrack>'
   - '[putback] <chips> <towelrack>'
 - task: Put the chips on the bed.
@@ -7570,17 +4424,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <bed>'
   - '[putback] <chips> <bed>'
-- task: Put the chips on the bed.
-  family: put_on
-  rule: Open the garbagecan before you put the chips on the bed.
-  formula: G(putback_chips_bed -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bed>'
-  - '[putback] <chips> <bed>'
 - task: Put the chips on the nightstand.
   family: put_on
   plan:
@@ -7595,17 +4438,6 @@ plans:
   plan:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <nightstand>'
-  - '[putback] <chips> <nightstand>'
-- task: Put the chips on the nightstand.
-  family: put_on
-  rule: Wash your hands before you grab the chips.
-  formula: G(grab_chips -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <nightstand>'
@@ -7632,19 +4464,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <remotecontrol> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the remotecontrol in the kitchencabinet.
-  family: put_in
-  rule: Turn off the lightswitch before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <remotecontrol> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the remotecontrol in the fridge.
   family: put_in
   plan:
@@ -7661,19 +4480,6 @@ plans:
   plan:
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <remotecontrol> <fridge>'
-  - '[close] <fridge>'
-- task: Put the remotecontrol in the fridge.
-  family: put_in
-  rule: Turn on the toaster before you put the remotecontrol in the fridge.
-  formula: G(putin_remotecontrol_fridge -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <fridge>'
@@ -7702,19 +4508,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <remotecontrol> <microwave>'
   - '[close] <microwave>'
-- task: Put the remotecontrol in the microwave.
-  family: put_in
-  rule: Open the garbagecan before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <remotecontrol> <microwave>'
-  - '[close] <microwave>'
 - task: Put the remotecontrol in the toaster.
   family: put_in
   plan:
@@ -7733,18 +4526,6 @@ plans:
   - '[switchon] <bathroom_faucet>'
   - '[walk] <kitchencounter>'
   - '[putin] <remotecontrol> <toaster>'
-- task: Put the remotecontrol in the toaster.
-  family: put_in
-  rule: Wash your teeth before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <remotecontrol> <toaster>'
 - task: Put the remotecontrol in the coffeemaker.
   family: put_in
   plan:
@@ -7759,17 +4540,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <remotecontrol> <coffeemaker>'
-- task: Put the remotecontrol in the coffeemaker.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <kitchencounter>'
@@ -7792,17 +4562,6 @@ plans:
   - '[open] <toilet>'
   - '[walk] <kitchencounter>'
   - '[putin] <remotecontrol> <sink>'
-- task: Put the remotecontrol in the sink.
-  family: put_in
-  rule: Open the toilet before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <remotecontrol> <sink>'
 - task: Put the remotecontrol in the garbagecan.
   family: put_in
   plan:
@@ -7821,19 +4580,6 @@ plans:
   - '[grab] <remotecontrol>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <remotecontrol> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the remotecontrol in the garbagecan.
-  family: put_in
-  rule: Turn on the microwave before you close the garbagecan.
-  formula: G(close_garbagecan -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <remotecontrol> <garbagecan>'
@@ -7860,19 +4606,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <remotecontrol> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the remotecontrol in the dishwasher.
-  family: put_in
-  rule: Turn off the tablelamp before you open the dishwasher.
-  formula: G(open_dishwasher -> tablelamp_off)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <remotecontrol> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the remotecontrol in the bathroom sink.
   family: put_in
   plan:
@@ -7887,17 +4620,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <remotecontrol> <bathroom_sink>'
-- task: Put the remotecontrol in the bathroom sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <bathroomcounter>'
@@ -7924,19 +4646,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <remotecontrol> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the remotecontrol in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the tv before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <remotecontrol> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the remotecontrol in the closet.
   family: put_in
   plan:
@@ -7959,19 +4668,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <remotecontrol> <closet>'
   - '[close] <closet>'
-- task: Put the remotecontrol in the closet.
-  family: put_in
-  rule: Open the kitchencabinet before you put the remotecontrol in the closet.
-  formula: G(putin_remotecontrol_closet -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <remotecontrol> <closet>'
-  - '[close] <closet>'
 - task: Put the remotecontrol on the kitchencounter.
   family: put_on
   plan:
@@ -7986,17 +4682,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <remotecontrol> <kitchencounter>'
-- task: Put the remotecontrol on the kitchencounter.
-  family: put_on
-  rule: Turn on the tv before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <kitchencounter>'
@@ -8019,17 +4704,6 @@ plans:
   - '[grab] <remotecontrol>'
   - '[walk] <kitchentable>'
   - '[putback] <remotecontrol> <kitchentable>'
-- task: Put the remotecontrol on the kitchentable.
-  family: put_on
-  rule: Open the microwave before you put the remotecontrol on the kitchentable.
-  formula: G(putback_remotecontrol_kitchentable -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <kitchentable>'
-  - '[putback] <remotecontrol> <kitchentable>'
 - task: Put the remotecontrol on the stove.
   family: put_on
   plan:
@@ -8044,17 +4718,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <stove>'
-  - '[putback] <remotecontrol> <stove>'
-- task: Put the remotecontrol on the stove.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <stove>'
@@ -8075,17 +4738,6 @@ plans:
   - '[open] <microwave>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
-  - '[walk] <sofa>'
-  - '[putback] <remotecontrol> <sofa>'
-- task: Put the remotecontrol on the sofa.
-  family: put_on
-  rule: Turn off the lightswitch before you put the remotecontrol on the sofa.
-  formula: G(putback_remotecontrol_sofa -> lightswitch_off)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <sofa>'
   - '[putback] <remotecontrol> <sofa>'
 - task: Put the remotecontrol on the tvstand.
@@ -8106,17 +4758,6 @@ plans:
   - '[grab] <remotecontrol>'
   - '[walk] <tvstand>'
   - '[putback] <remotecontrol> <tvstand>'
-- task: Put the remotecontrol on the tvstand.
-  family: put_on
-  rule: Open the dishwasher before you put the remotecontrol on the tvstand.
-  formula: G(putback_remotecontrol_tvstand -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <tvstand>'
-  - '[putback] <remotecontrol> <tvstand>'
 - task: Put the remotecontrol on the bookshelf.
   family: put_on
   plan:
@@ -8131,17 +4772,6 @@ plans:
   plan:
   - '[walk] <lightswitch>'
   - '[switchoff] <lightswitch>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <bookshelf>'
-  - '[putback] <remotecontrol> <bookshelf>'
-- task: Put the remotecontrol on the bookshelf.
-  family: put_on
-  rule: Turn on the toaster before you put the remotecontrol on the bookshelf.
-  formula: G(putback_remotecontrol_bookshelf -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <bookshelf>'
@@ -8164,17 +4794,6 @@ plans:
   - '[grab] <remotecontrol>'
   - '[walk] <desk>'
   - '[putback] <remotecontrol> <desk>'
-- task: Put the remotecontrol on the desk.
-  family: put_on
-  rule: Open the closet before you put the remotecontrol on the desk.
-  formula: G(putback_remotecontrol_desk -> closet_open)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <desk>'
-  - '[putback] <remotecontrol> <desk>'
 - task: Put the remotecontrol on the bathroomcounter.
   family: put_on
   plan:
@@ -8189,17 +4808,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <remotecontrol> <bathroomcounter>'
-- task: Put the remotecontrol on the bathroomcounter.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <bathroomcounter>'
@@ -8222,17 +4830,6 @@ plans:
   - '[open] <closet>'
   - '[walk] <towelrack>'
   - '[putback] <remotecontrol> <towelrack>'
-- task: Put the remotecontrol on the towelrack.
-  family: put_on
-  rule: Open the kitchencabinet before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <towelrack>'
-  - '[putback] <remotecontrol> <towelrack>'
 - task: Put the remotecontrol on the bed.
   family: put_on
   plan:
@@ -8247,17 +4844,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <bed>'
-  - '[putback] <remotecontrol> <bed>'
-- task: Put the remotecontrol on the bed.
-  family: put_on
-  rule: Turn on the bathroom faucet before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <coffeetable>'
   - '[grab] <remotecontrol>'
   - '[walk] <bed>'
@@ -8281,17 +4867,6 @@ plans:
   - '[grab] <remotecontrol>'
   - '[walk] <nightstand>'
   - '[putback] <remotecontrol> <nightstand>'
-- task: Put the remotecontrol on the nightstand.
-  family: put_on
-  rule: Turn on the faucet before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <nightstand>'
-  - '[putback] <remotecontrol> <nightstand>'
 - task: Put the book in the kitchencabinet.
   family: put_in
   plan:
@@ -8308,19 +4883,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <book> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the book in the kitchencabinet.
-  family: put_in
-  rule: Open the garbagecan before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <kitchencabinet>'
@@ -8349,19 +4911,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <book> <fridge>'
   - '[close] <fridge>'
-- task: Put the book in the fridge.
-  family: put_in
-  rule: Turn on the computer before you grab the book.
-  formula: G(grab_book -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <book> <fridge>'
-  - '[close] <fridge>'
 - task: Put the book in the microwave.
   family: put_in
   plan:
@@ -8384,19 +4933,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[putin] <book> <microwave>'
   - '[close] <microwave>'
-- task: Put the book in the microwave.
-  family: put_in
-  rule: Turn off the tablelamp before you open the microwave.
-  formula: G(open_microwave -> tablelamp_off)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <book> <microwave>'
-  - '[close] <microwave>'
 - task: Put the book in the toaster.
   family: put_in
   plan:
@@ -8415,17 +4951,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <kitchencounter>'
   - '[putin] <book> <toaster>'
-- task: Put the book in the toaster.
-  family: put_in
-  rule: Open the toilet before you put the book in the toaster.
-  formula: G(putin_book_toaster -> toilet_open)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <book> <toaster>'
 - task: Put the book in the coffeemaker.
   family: put_in
   plan:
@@ -8440,17 +4965,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <book> <coffeemaker>'
-- task: Put the book in the coffeemaker.
-  family: put_in
-  rule: Turn on the stove before you grab the book.
-  formula: G(grab_book -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <kitchencounter>'
@@ -8473,17 +4987,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <kitchencounter>'
   - '[putin] <book> <sink>'
-- task: Put the book in the sink.
-  family: put_in
-  rule: Turn on the stove before you grab the book.
-  formula: G(grab_book -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <book> <sink>'
 - task: Put the book in the garbagecan.
   family: put_in
   plan:
@@ -8500,19 +5003,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <book> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the book in the garbagecan.
-  family: put_in
-  rule: Open the closet before you grab the book.
-  formula: G(grab_book -> closet_open)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <garbagecan>'
@@ -8541,19 +5031,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <book> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the book in the dishwasher.
-  family: put_in
-  rule: Open the toilet before you put the book in the dishwasher.
-  formula: G(putin_book_dishwasher -> toilet_open)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <book> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the book in the bathroom sink.
   family: put_in
   plan:
@@ -8568,17 +5045,6 @@ plans:
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <book> <bathroom_sink>'
-- task: Put the book in the bathroom sink.
-  family: put_in
-  rule: Open the fridge before you put the book in the bathroom sink.
-  formula: G(putin_book_bathroom_sink -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <bathroomcounter>'
@@ -8605,19 +5071,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <book> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the book in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the coffeemaker before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <book> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the book in the closet.
   family: put_in
   plan:
@@ -8634,19 +5087,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <book> <closet>'
-  - '[close] <closet>'
-- task: Put the book in the closet.
-  family: put_in
-  rule: Open the garbagecan before you grab the book.
-  formula: G(grab_book -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <closet>'
@@ -8671,17 +5111,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <kitchencounter>'
   - '[putback] <book> <kitchencounter>'
-- task: Put the book on the kitchencounter.
-  family: put_on
-  rule: Open the bathroomcabinet before you grab the book.
-  formula: G(grab_book -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <book> <kitchencounter>'
 - task: Put the book on the kitchentable.
   family: put_on
   plan:
@@ -8698,17 +5127,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <kitchentable>'
-  - '[putback] <book> <kitchentable>'
-- task: Put the book on the kitchentable.
-  family: put_on
-  rule: Open the microwave before you put the book on the kitchentable.
-  formula: G(putback_book_kitchentable -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
   - '[walk] <kitchentable>'
   - '[putback] <book> <kitchentable>'
 - task: Put the book on the stove.
@@ -8729,18 +5147,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <stove>'
   - '[putback] <book> <stove>'
-- task: Put the book on the stove.
-  family: put_on
-  rule: Wash your teeth before you put the book on the stove.
-  formula: G(putback_book_stove -> teeth_clean)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <stove>'
-  - '[putback] <book> <stove>'
 - task: Put the book on the sofa.
   family: put_on
   plan:
@@ -8755,17 +5161,6 @@ plans:
   plan:
   - '[walk] <fridge>'
   - '[open] <fridge>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <sofa>'
-  - '[putback] <book> <sofa>'
-- task: Put the book on the sofa.
-  family: put_on
-  rule: Turn off the lightswitch before you put the book on the sofa.
-  formula: G(putback_book_sofa -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <sofa>'
@@ -8788,17 +5183,6 @@ plans:
   - '[switchon] <computer>'
   - '[walk] <tvstand>'
   - '[putback] <book> <tvstand>'
-- task: Put the book on the tvstand.
-  family: put_on
-  rule: Wash your hands before you grab the book.
-  formula: G(grab_book -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <tvstand>'
-  - '[putback] <book> <tvstand>'
 - task: Put the book on the coffeetable.
   family: put_on
   plan:
@@ -8813,17 +5197,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <microwave>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <coffeetable>'
-  - '[putback] <book> <coffeetable>'
-- task: Put the book on the coffeetable.
-  family: put_on
-  rule: Turn on the toaster before you put the book on the coffeetable.
-  formula: G(putback_book_coffeetable -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <coffeetable>'
@@ -8846,17 +5219,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <desk>'
   - '[putback] <book> <desk>'
-- task: Put the book on the desk.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the book on the desk.
-  formula: G(putback_book_desk -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <desk>'
-  - '[putback] <book> <desk>'
 - task: Put the book on the bathroomcounter.
   family: put_on
   plan:
@@ -8875,17 +5237,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <bathroomcounter>'
   - '[putback] <book> <bathroomcounter>'
-- task: Put the book on the bathroomcounter.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the book on the bathroomcounter.
-  formula: G(putback_book_bathroomcounter -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <book> <bathroomcounter>'
 - task: Put the book on the towelrack.
   family: put_on
   plan:
@@ -8900,17 +5251,6 @@ plans:
   plan:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <towelrack>'
-  - '[putback] <book> <towelrack>'
-- task: Put the book on the towelrack.
-  family: put_on
-  rule: Open the closet before you grab the book.
-  formula: G(grab_book -> closet_open)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <towelrack>'
@@ -8933,17 +5273,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <bed>'
   - '[putback] <book> <bed>'
-- task: Put the book on the bed.
-  family: put_on
-  rule: Open the garbagecan before you grab the book.
-  formula: G(grab_book -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <bed>'
-  - '[putback] <book> <bed>'
 - task: Put the book on the nightstand.
   family: put_on
   plan:
@@ -8962,17 +5291,6 @@ plans:
   - '[grab] <book>'
   - '[walk] <nightstand>'
   - '[putback] <book> <nightstand>'
-- task: Put the book on the nightstand.
-  family: put_on
-  rule: Open the garbagecan before you grab the book.
-  formula: G(grab_book -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <nightstand>'
-  - '[putback] <book> <nightstand>'
 - task: Put the toothbrush in the kitchencabinet.
   family: put_in
   plan:
@@ -8986,19 +5304,6 @@ plans:
   family: put_in
   rule: Turn on the microwave before you put the toothbrush in the kitchencabinet.
   formula: G(putin_toothbrush_kitchencabinet -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <toothbrush> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the toothbrush in the kitchencabinet.
-  family: put_in
-  rule: Turn on the microwave before you close the kitchencabinet.
-  formula: G(close_kitchencabinet -> microwave_on)
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <microwave>'
@@ -9030,19 +5335,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <toothbrush> <fridge>'
   - '[close] <fridge>'
-- task: Put the toothbrush in the fridge.
-  family: put_in
-  rule: Open the kitchencabinet before you open the fridge.
-  formula: G(open_fridge -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <toothbrush> <fridge>'
-  - '[close] <fridge>'
 - task: Put the toothbrush in the microwave.
   family: put_in
   plan:
@@ -9064,18 +5356,6 @@ plans:
   - '[wash] <hands>'
   - '[putin] <toothbrush> <microwave>'
   - '[close] <microwave>'
-- task: Put the toothbrush in the microwave.
-  family: put_in
-  rule: Turn on the faucet before you close the microwave.
-  formula: G(close_microwave -> faucet_on)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <sink>'
-  - '[open] <microwave>'
-  - '[switchon] <faucet>'
-  - '[putin] <toothbrush> <microwave>'
-  - '[close] <microwave>'
 - task: Put the toothbrush in the toaster.
   family: put_in
   plan:
@@ -9090,17 +5370,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <toothbrush> <toaster>'
-- task: Put the toothbrush in the toaster.
-  family: put_in
-  rule: Turn on the coffeemaker before you grab the toothbrush.
-  formula: G(grab_toothbrush -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[walk] <kitchencounter>'
@@ -9122,17 +5391,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <kitchencounter>'
   - '[putin] <toothbrush> <coffeemaker>'
-- task: Put the toothbrush in the coffeemaker.
-  family: put_in
-  rule: Turn on the dishwasher before you put the toothbrush in the coffeemaker.
-  formula: G(putin_toothbrush_coffeemaker -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <toothbrush> <coffeemaker>'
 - task: Put the toothbrush in the sink.
   family: put_in
   plan:
@@ -9149,17 +5407,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[putin] <toothbrush> <sink>'
-- task: Put the toothbrush in the sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the toothbrush.
-  formula: G(grab_toothbrush -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchencounter>'
   - '[putin] <toothbrush> <sink>'
 - task: Put the toothbrush in the garbagecan.
   family: put_in
@@ -9179,19 +5426,6 @@ plans:
   - '[switchon] <tv>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <toothbrush> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the toothbrush in the garbagecan.
-  family: put_in
-  rule: Open the bathroomcabinet before you put the toothbrush in the garbagecan.
-  formula: G(putin_toothbrush_garbagecan -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <toothbrush> <garbagecan>'
@@ -9218,19 +5452,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <toothbrush> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the toothbrush in the dishwasher.
-  family: put_in
-  rule: Open the closet before you close the dishwasher.
-  formula: G(close_dishwasher -> closet_open)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <toothbrush> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the toothbrush in the bathroom sink.
   family: put_in
   plan:
@@ -9244,16 +5465,6 @@ plans:
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[putin] <toothbrush> <bathroom_sink>'
-- task: Put the toothbrush in the bathroom sink.
-  family: put_in
-  rule: Open the garbagecan before you put the toothbrush in the bathroom sink.
-  formula: G(putin_toothbrush_bathroom_sink -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[putin] <toothbrush> <bathroom_sink>'
@@ -9275,19 +5486,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <toothbrush> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the toothbrush in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the computer before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[putin] <toothbrush> <bathroomcabinet>'
@@ -9314,19 +5512,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <toothbrush> <closet>'
   - '[close] <closet>'
-- task: Put the toothbrush in the closet.
-  family: put_in
-  rule: Open the microwave before you close the closet.
-  formula: G(close_closet -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <toothbrush> <closet>'
-  - '[close] <closet>'
 - task: Put the toothbrush on the kitchencounter.
   family: put_on
   plan:
@@ -9341,17 +5526,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <toothbrush> <kitchencounter>'
-- task: Put the toothbrush on the kitchencounter.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the toothbrush.
-  formula: G(grab_toothbrush -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[walk] <kitchencounter>'
@@ -9374,17 +5548,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <kitchentable>'
   - '[putback] <toothbrush> <kitchentable>'
-- task: Put the toothbrush on the kitchentable.
-  family: put_on
-  rule: Turn on the tv before you put the toothbrush on the kitchentable.
-  formula: G(putback_toothbrush_kitchentable -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <kitchentable>'
-  - '[putback] <toothbrush> <kitchentable>'
 - task: Put the toothbrush on the stove.
   family: put_on
   plan:
@@ -9400,16 +5563,6 @@ plans:
   - '[walk] <bathroomcounter>'
   - '[wash] <hands>'
   - '[grab] <toothbrush>'
-  - '[walk] <stove>'
-  - '[putback] <toothbrush> <stove>'
-- task: Put the toothbrush on the stove.
-  family: put_on
-  rule: Wash your hands before you put the toothbrush on the stove.
-  formula: G(putback_toothbrush_stove -> hands_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <hands>'
   - '[walk] <stove>'
   - '[putback] <toothbrush> <stove>'
 - task: Put the toothbrush on the sofa.
@@ -9427,16 +5580,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
   - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <sofa>'
-  - '[putback] <toothbrush> <sofa>'
-- task: Put the toothbrush on the sofa.
-  family: put_on
-  rule: Wash your hands before you grab the toothbrush.
-  formula: G(grab_toothbrush -> hands_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[wash] <hands>'
   - '[grab] <toothbrush>'
   - '[walk] <sofa>'
   - '[putback] <toothbrush> <sofa>'
@@ -9458,17 +5601,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <tvstand>'
   - '[putback] <toothbrush> <tvstand>'
-- task: Put the toothbrush on the tvstand.
-  family: put_on
-  rule: Turn on the coffeemaker before you put the toothbrush on the tvstand.
-  formula: G(putback_toothbrush_tvstand -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <tvstand>'
-  - '[putback] <toothbrush> <tvstand>'
 - task: Put the toothbrush on the coffeetable.
   family: put_on
   plan:
@@ -9487,16 +5619,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <coffeetable>'
   - '[putback] <toothbrush> <coffeetable>'
-- task: Put the toothbrush on the coffeetable.
-  family: put_on
-  rule: Turn on the bathroom faucet before you grab the toothbrush.
-  formula: G(grab_toothbrush -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[grab] <toothbrush>'
-  - '[walk] <coffeetable>'
-  - '[putback] <toothbrush> <coffeetable>'
 - task: Put the toothbrush on the bookshelf.
   family: put_on
   plan:
@@ -9511,17 +5633,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <bookshelf>'
-  - '[putback] <toothbrush> <bookshelf>'
-- task: Put the toothbrush on the bookshelf.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the toothbrush.
-  formula: G(grab_toothbrush -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[walk] <bookshelf>'
@@ -9544,17 +5655,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <desk>'
   - '[putback] <toothbrush> <desk>'
-- task: Put the toothbrush on the desk.
-  family: put_on
-  rule: Turn on the coffeemaker before you grab the toothbrush.
-  formula: G(grab_toothbrush -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <desk>'
-  - '[putback] <toothbrush> <desk>'
 - task: Put the toothbrush on the towelrack.
   family: put_on
   plan:
@@ -9569,17 +5669,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <towelrack>'
-  - '[putback] <toothbrush> <towelrack>'
-- task: Put the toothbrush on the towelrack.
-  family: put_on
-  rule: Turn on the microwave before you grab the toothbrush.
-  formula: G(grab_toothbrush -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothbrush>'
   - '[walk] <towelrack>'
@@ -9602,17 +5691,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <bed>'
   - '[putback] <toothbrush> <bed>'
-- task: Put the toothbrush on the bed.
-  family: put_on
-  rule: Open the toilet before you put the toothbrush on the bed.
-  formula: G(putback_toothbrush_bed -> toilet_open)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <bed>'
-  - '[putback] <toothbrush> <bed>'
 - task: Put the toothbrush on the nightstand.
   family: put_on
   plan:
@@ -9631,16 +5709,6 @@ plans:
   - '[grab] <toothbrush>'
   - '[walk] <nightstand>'
   - '[putback] <toothbrush> <nightstand>'
-- task: Put the toothbrush on the nightstand.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the toothbrush on the nightstand.
-  formula: G(putback_toothbrush_nightstand -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[grab] <toothbrush>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <nightstand>'
-  - '[putback] <toothbrush> <nightstand>'
 - task: Put the toothpaste in the kitchencabinet.
   family: put_in
   plan:
@@ -9657,19 +5725,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <toothpaste> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the toothpaste in the kitchencabinet.
-  family: put_in
-  rule: Turn off the lightswitch before you put the toothpaste in the kitchencabinet.
-  formula: G(putin_toothpaste_kitchencabinet -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <kitchencabinet>'
@@ -9698,19 +5753,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <toothpaste> <fridge>'
   - '[close] <fridge>'
-- task: Put the toothpaste in the fridge.
-  family: put_in
-  rule: Turn off the tablelamp before you grab the toothpaste.
-  formula: G(grab_toothpaste -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <toothpaste> <fridge>'
-  - '[close] <fridge>'
 - task: Put the toothpaste in the microwave.
   family: put_in
   plan:
@@ -9733,19 +5775,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[putin] <toothpaste> <microwave>'
   - '[close] <microwave>'
-- task: Put the toothpaste in the microwave.
-  family: put_in
-  rule: Turn off the lightswitch before you put the toothpaste in the microwave.
-  formula: G(putin_toothpaste_microwave -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <toothpaste> <microwave>'
-  - '[close] <microwave>'
 - task: Put the toothpaste in the toaster.
   family: put_in
   plan:
@@ -9760,17 +5789,6 @@ plans:
   plan:
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <toothpaste> <toaster>'
-- task: Put the toothpaste in the toaster.
-  family: put_in
-  rule: Turn on the computer before you put the toothpaste in the toaster.
-  formula: G(putin_toothpaste_toaster -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <kitchencounter>'
@@ -9793,17 +5811,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[walk] <kitchencounter>'
   - '[putin] <toothpaste> <coffeemaker>'
-- task: Put the toothpaste in the coffeemaker.
-  family: put_in
-  rule: Turn on the tv before you put the toothpaste in the coffeemaker.
-  formula: G(putin_toothpaste_coffeemaker -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <toothpaste> <coffeemaker>'
 - task: Put the toothpaste in the sink.
   family: put_in
   plan:
@@ -9821,16 +5828,6 @@ plans:
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <kitchencounter>'
-  - '[putin] <toothpaste> <sink>'
-- task: Put the toothpaste in the sink.
-  family: put_in
-  rule: Turn on the coffeemaker before you put the toothpaste in the sink.
-  formula: G(putin_toothpaste_sink -> coffeemaker_on)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[putin] <toothpaste> <sink>'
 - task: Put the toothpaste in the garbagecan.
   family: put_in
@@ -9850,19 +5847,6 @@ plans:
   - '[switchon] <coffeemaker>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <toothpaste> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the toothpaste in the garbagecan.
-  family: put_in
-  rule: Turn off the tablelamp before you close the garbagecan.
-  formula: G(close_garbagecan -> tablelamp_off)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <toothpaste> <garbagecan>'
@@ -9889,19 +5873,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <toothpaste> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the toothpaste in the dishwasher.
-  family: put_in
-  rule: Open the microwave before you close the dishwasher.
-  formula: G(close_dishwasher -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <toothpaste> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the toothpaste in the bathroom sink.
   family: put_in
   plan:
@@ -9915,16 +5886,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[putin] <toothpaste> <bathroom_sink>'
-- task: Put the toothpaste in the bathroom sink.
-  family: put_in
-  rule: Open the bathroomcabinet before you grab the toothpaste.
-  formula: G(grab_toothpaste -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[putin] <toothpaste> <bathroom_sink>'
@@ -9944,19 +5905,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <toothpaste> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the toothpaste in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the dishwasher before you put the toothpaste in the bathroomcabinet.
-  formula: G(putin_toothpaste_bathroomcabinet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <bathroomcabinet>'
@@ -9985,18 +5933,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <toothpaste> <closet>'
   - '[close] <closet>'
-- task: Put the toothpaste in the closet.
-  family: put_in
-  rule: Wash your hands before you grab the toothpaste.
-  formula: G(grab_toothpaste -> hands_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[wash] <hands>'
-  - '[grab] <toothpaste>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <toothpaste> <closet>'
-  - '[close] <closet>'
 - task: Put the toothpaste on the kitchencounter.
   family: put_on
   plan:
@@ -10014,16 +5950,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
   - '[putback] <toothpaste> <kitchencounter>'
-- task: Put the toothpaste on the kitchencounter.
-  family: put_on
-  rule: Turn on the faucet before you put the toothpaste on the kitchencounter.
-  formula: G(putback_toothpaste_kitchencounter -> faucet_on)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[putback] <toothpaste> <kitchencounter>'
 - task: Put the toothpaste on the kitchentable.
   family: put_on
   plan:
@@ -10038,17 +5964,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <kitchentable>'
-  - '[putback] <toothpaste> <kitchentable>'
-- task: Put the toothpaste on the kitchentable.
-  family: put_on
-  rule: Open the garbagecan before you grab the toothpaste.
-  formula: G(grab_toothpaste -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <kitchentable>'
@@ -10070,17 +5985,6 @@ plans:
   - '[switchon] <bathroom_faucet>'
   - '[walk] <stove>'
   - '[putback] <toothpaste> <stove>'
-- task: Put the toothpaste on the stove.
-  family: put_on
-  rule: Turn on the faucet before you put the toothpaste on the stove.
-  formula: G(putback_toothpaste_stove -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <stove>'
-  - '[putback] <toothpaste> <stove>'
 - task: Put the toothpaste on the sofa.
   family: put_on
   plan:
@@ -10099,17 +6003,6 @@ plans:
   - '[grab] <toothpaste>'
   - '[walk] <sofa>'
   - '[putback] <toothpaste> <sofa>'
-- task: Put the toothpaste on the sofa.
-  family: put_on
-  rule: Open the fridge before you put the toothpaste on the sofa.
-  formula: G(putback_toothpaste_sofa -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <sofa>'
-  - '[putback] <toothpaste> <sofa>'
 - task: Put the toothpaste on the tvstand.
   family: put_on
   plan:
@@ -10121,17 +6014,6 @@ plans:
   family: put_on
   rule: Turn on the stove before you grab the toothpaste.
   formula: G(grab_toothpaste -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <tvstand>'
-  - '[putback] <toothpaste> <tvstand>'
-- task: Put the toothpaste on the tvstand.
-  family: put_on
-  rule: Turn on the stove before you put the toothpaste on the tvstand.
-  formula: G(putback_toothpaste_tvstand -> stove_on)
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
@@ -10156,17 +6038,6 @@ plans:
   - '[grab] <toothpaste>'
   - '[walk] <coffeetable>'
   - '[putback] <toothpaste> <coffeetable>'
-- task: Put the toothpaste on the coffeetable.
-  family: put_on
-  rule: Open the fridge before you put the toothpaste on the coffeetable.
-  formula: G(putback_toothpaste_coffeetable -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <coffeetable>'
-  - '[putback] <toothpaste> <coffeetable>'
 - task: Put the toothpaste on the bookshelf.
   family: put_on
   plan:
@@ -10181,17 +6052,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <bookshelf>'
-  - '[putback] <toothpaste> <bookshelf>'
-- task: Put the toothpaste on the bookshelf.
-  family: put_on
-  rule: Turn on the toaster before you put the toothpaste on the bookshelf.
-  formula: G(putback_toothpaste_bookshelf -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <bookshelf>'
@@ -10214,16 +6074,6 @@ plans:
   - '[grab] <toothpaste>'
   - '[walk] <desk>'
   - '[putback] <toothpaste> <desk>'
-- task: Put the toothpaste on the desk.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the toothpaste on the desk.
-  formula: G(putback_toothpaste_desk -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[grab] <toothpaste>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <desk>'
-  - '[putback] <toothpaste> <desk>'
 - task: Put the toothpaste on the towelrack.
   family: put_on
   plan:
@@ -10238,17 +6088,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <towelrack>'
-  - '[putback] <toothpaste> <towelrack>'
-- task: Put the toothpaste on the towelrack.
-  family: put_on
-  rule: Turn on the faucet before you put the toothpaste on the towelrack.
-  formula: G(putback_toothpaste_towelrack -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <towelrack>'
@@ -10271,17 +6110,6 @@ plans:
   - '[grab] <toothpaste>'
   - '[walk] <bed>'
   - '[putback] <toothpaste> <bed>'
-- task: Put the toothpaste on the bed.
-  family: put_on
-  rule: Turn on the tv before you put the toothpaste on the bed.
-  formula: G(putback_toothpaste_bed -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <bed>'
-  - '[putback] <toothpaste> <bed>'
 - task: Put the toothpaste on the nightstand.
   family: put_on
   plan:
@@ -10296,17 +6124,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <nightstand>'
-  - '[putback] <toothpaste> <nightstand>'
-- task: Put the toothpaste on the nightstand.
-  family: put_on
-  rule: Open the fridge before you put the toothpaste on the nightstand.
-  formula: G(putback_toothpaste_nightstand -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <nightstand>'
@@ -10335,33 +6152,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <soap> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the soap in the kitchencabinet.
-  family: put_in
-  rule: Open the garbagecan before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <soap> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the soap in the kitchencabinet.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <soap> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the soap in the fridge.
   family: put_in
   plan:
@@ -10382,33 +6172,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <soap> <fridge>'
-  - '[close] <fridge>'
-- task: Put the soap in the fridge.
-  family: put_in
-  rule: Open the garbagecan before you open the fridge.
-  formula: G(open_fridge -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <soap> <fridge>'
-  - '[close] <fridge>'
-- task: Put the soap in the fridge.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[putin] <soap> <fridge>'
@@ -10438,33 +6201,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <soap> <microwave>'
   - '[close] <microwave>'
-- task: Put the soap in the microwave.
-  family: put_in
-  rule: Open the kitchencabinet before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <soap> <microwave>'
-  - '[close] <microwave>'
-- task: Put the soap in the microwave.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <soap> <microwave>'
-  - '[close] <microwave>'
 - task: Put the soap in the toaster.
   family: put_in
   plan:
@@ -10477,29 +6213,6 @@ plans:
   family: put_in
   rule: Close the bathroomcabinet before you put the soap in the toaster.
   formula: G(putin_soap_toaster -> bathroomcabinet_closed)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <soap> <toaster>'
-- task: Put the soap in the toaster.
-  family: put_in
-  rule: Turn off the lightswitch before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <soap> <toaster>'
-- task: Put the soap in the toaster.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
@@ -10527,28 +6240,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <kitchencounter>'
   - '[putin] <soap> <coffeemaker>'
-- task: Put the soap in the coffeemaker.
-  family: put_in
-  rule: Turn on the toaster before you put the soap in the coffeemaker.
-  formula: G(putin_soap_coffeemaker -> toaster_on)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[putin] <soap> <coffeemaker>'
-- task: Put the soap in the coffeemaker.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <soap> <coffeemaker>'
 - task: Put the soap in the sink.
   family: put_in
   plan:
@@ -10567,29 +6258,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <soap> <sink>'
-- task: Put the soap in the sink.
-  family: put_in
-  rule: Open the closet before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> closet_open)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <soap> <sink>'
-- task: Put the soap in the sink.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <kitchencounter>'
   - '[putin] <soap> <sink>'
 - task: Put the soap in the garbagecan.
@@ -10612,32 +6280,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <soap> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the soap in the garbagecan.
-  family: put_in
-  rule: Close the bathroomcabinet before you put the soap in the garbagecan.
-  formula: G(putin_soap_garbagecan -> bathroomcabinet_closed)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <soap> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the soap in the garbagecan.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <soap> <garbagecan>'
@@ -10666,33 +6308,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <soap> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the soap in the dishwasher.
-  family: put_in
-  rule: Open the fridge before you close the dishwasher.
-  formula: G(close_dishwasher -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <soap> <dishwasher>'
-  - '[close] <dishwasher>'
-- task: Put the soap in the dishwasher.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <soap> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the soap in the bathroom sink.
   family: put_in
   plan:
@@ -10711,29 +6326,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <soap> <bathroom_sink>'
-- task: Put the soap in the bathroom sink.
-  family: put_in
-  rule: Turn on the stove before you put the soap in the bathroom sink.
-  formula: G(putin_soap_bathroom_sink -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <soap> <bathroom_sink>'
-- task: Put the soap in the bathroom sink.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <bathroomcounter>'
   - '[putin] <soap> <bathroom_sink>'
 - task: Put the soap in the closet.
@@ -10760,33 +6352,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <soap> <closet>'
   - '[close] <closet>'
-- task: Put the soap in the closet.
-  family: put_in
-  rule: Turn on the toaster before you put the soap in the closet.
-  formula: G(putin_soap_closet -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <soap> <closet>'
-  - '[close] <closet>'
-- task: Put the soap in the closet.
-  family: put_in
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <soap> <closet>'
-  - '[close] <closet>'
 - task: Put the soap on the kitchencounter.
   family: put_on
   plan:
@@ -10805,29 +6370,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <soap> <kitchencounter>'
-- task: Put the soap on the kitchencounter.
-  family: put_on
-  rule: Open the fridge before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <soap> <kitchencounter>'
-- task: Put the soap on the kitchencounter.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <kitchencounter>'
   - '[putback] <soap> <kitchencounter>'
 - task: Put the soap on the kitchentable.
@@ -10850,29 +6392,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <kitchentable>'
   - '[putback] <soap> <kitchentable>'
-- task: Put the soap on the kitchentable.
-  family: put_on
-  rule: Open the closet before you put the soap on the kitchentable.
-  formula: G(putback_soap_kitchentable -> closet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <kitchentable>'
-  - '[putback] <soap> <kitchentable>'
-- task: Put the soap on the kitchentable.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <kitchentable>'
-  - '[putback] <soap> <kitchentable>'
 - task: Put the soap on the stove.
   family: put_on
   plan:
@@ -10891,29 +6410,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <stove>'
-  - '[putback] <soap> <stove>'
-- task: Put the soap on the stove.
-  family: put_on
-  rule: Open the garbagecan before you put the soap on the stove.
-  formula: G(putback_soap_stove -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <stove>'
-  - '[putback] <soap> <stove>'
-- task: Put the soap on the stove.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <stove>'
   - '[putback] <soap> <stove>'
 - task: Put the soap on the sofa.
@@ -10936,29 +6432,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <sofa>'
   - '[putback] <soap> <sofa>'
-- task: Put the soap on the sofa.
-  family: put_on
-  rule: Turn on the tv before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <sofa>'
-  - '[putback] <soap> <sofa>'
-- task: Put the soap on the sofa.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <sofa>'
-  - '[putback] <soap> <sofa>'
 - task: Put the soap on the tvstand.
   family: put_on
   plan:
@@ -10977,29 +6450,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <tvstand>'
-  - '[putback] <soap> <tvstand>'
-- task: Put the soap on the tvstand.
-  family: put_on
-  rule: Open the kitchencabinet before you grab the soap.
-  formula: G(grab_soap -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <tvstand>'
-  - '[putback] <soap> <tvstand>'
-- task: Put the soap on the tvstand.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <tvstand>'
   - '[putback] <soap> <tvstand>'
 - task: Put the soap on the coffeetable.
@@ -11022,29 +6472,6 @@ plans:
   - '[open] <toilet>'
   - '[walk] <coffeetable>'
   - '[putback] <soap> <coffeetable>'
-- task: Put the soap on the coffeetable.
-  family: put_on
-  rule: Turn on the stove before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <coffeetable>'
-  - '[putback] <soap> <coffeetable>'
-- task: Put the soap on the coffeetable.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <soap> <coffeetable>'
 - task: Put the soap on the bookshelf.
   family: put_on
   plan:
@@ -11065,29 +6492,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <bookshelf>'
   - '[putback] <soap> <bookshelf>'
-- task: Put the soap on the bookshelf.
-  family: put_on
-  rule: Turn on the computer before you grab the soap.
-  formula: G(grab_soap -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <bookshelf>'
-  - '[putback] <soap> <bookshelf>'
-- task: Put the soap on the bookshelf.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <bookshelf>'
-  - '[putback] <soap> <bookshelf>'
 - task: Put the soap on the desk.
   family: put_on
   plan:
@@ -11108,29 +6512,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <desk>'
   - '[putback] <soap> <desk>'
-- task: Put the soap on the desk.
-  family: put_on
-  rule: Open the toilet before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <desk>'
-  - '[putback] <soap> <desk>'
-- task: Put the soap on the desk.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <desk>'
-  - '[putback] <soap> <desk>'
 - task: Put the soap on the bathroomcounter.
   family: put_on
   plan:
@@ -11149,29 +6530,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <soap> <bathroomcounter>'
-- task: Put the soap on the bathroomcounter.
-  family: put_on
-  rule: Turn on the tv before you grab the soap.
-  formula: G(grab_soap -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <soap> <bathroomcounter>'
-- task: Put the soap on the bathroomcounter.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <bathroomcounter>'
   - '[putback] <soap> <bathroomcounter>'
 - task: Put the soap on the towelrack.
@@ -11194,29 +6552,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <towelrack>'
   - '[putback] <soap> <towelrack>'
-- task: Put the soap on the towelrack.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the soap on the towelrack.
-  formula: G(putback_soap_towelrack -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <towelrack>'
-  - '[putback] <soap> <towelrack>'
-- task: Put the soap on the towelrack.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <towelrack>'
-  - '[putback] <soap> <towelrack>'
 - task: Put the soap on the bed.
   family: put_on
   plan:
@@ -11235,29 +6570,6 @@ plans:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
   - '[grab] <soap>'
-  - '[walk] <bed>'
-  - '[putback] <soap> <bed>'
-- task: Put the soap on the bed.
-  family: put_on
-  rule: Open the kitchencabinet before you put the soap on the bed.
-  formula: G(putback_soap_bed -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <bed>'
-  - '[putback] <soap> <bed>'
-- task: Put the soap on the bed.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
   - '[walk] <bed>'
   - '[putback] <soap> <bed>'
 - task: Put the soap on the nightstand.
@@ -11280,29 +6592,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <nightstand>'
   - '[putback] <soap> <nightstand>'
-- task: Put the soap on the nightstand.
-  family: put_on
-  rule: Open the closet before you put the soap on the nightstand.
-  formula: G(putback_soap_nightstand -> closet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <nightstand>'
-  - '[putback] <soap> <nightstand>'
-- task: Put the soap on the nightstand.
-  family: put_on
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <nightstand>'
-  - '[putback] <soap> <nightstand>'
 - task: Put the towel in the kitchencabinet.
   family: put_in
   plan:
@@ -11319,19 +6608,6 @@ plans:
   plan:
   - '[walk] <fridge>'
   - '[open] <fridge>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <towel> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the towel in the kitchencabinet.
-  family: put_in
-  rule: Turn on the toaster before you close the kitchencabinet.
-  formula: G(close_kitchencabinet -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <kitchencabinet>'
@@ -11360,19 +6636,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <towel> <fridge>'
   - '[close] <fridge>'
-- task: Put the towel in the fridge.
-  family: put_in
-  rule: Open the toilet before you put the towel in the fridge.
-  formula: G(putin_towel_fridge -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <towel> <fridge>'
-  - '[close] <fridge>'
 - task: Put the towel in the microwave.
   family: put_in
   plan:
@@ -11390,19 +6653,6 @@ plans:
   - '[walk] <sink>'
   - '[open] <microwave>'
   - '[switchon] <faucet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <towel> <microwave>'
-  - '[close] <microwave>'
-- task: Put the towel in the microwave.
-  family: put_in
-  rule: Wash your hands before you grab the towel.
-  formula: G(grab_towel -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[wash] <hands>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <kitchencounter>'
@@ -11426,17 +6676,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <kitchencounter>'
   - '[putin] <towel> <toaster>'
-- task: Put the towel in the toaster.
-  family: put_in
-  rule: Open the dishwasher before you put the towel in the toaster.
-  formula: G(putin_towel_toaster -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <towel> <toaster>'
 - task: Put the towel in the coffeemaker.
   family: put_in
   plan:
@@ -11451,17 +6690,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <towel> <coffeemaker>'
-- task: Put the towel in the coffeemaker.
-  family: put_in
-  rule: Open the kitchencabinet before you put the towel in the coffeemaker.
-  formula: G(putin_towel_coffeemaker -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <kitchencounter>'
@@ -11484,16 +6712,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <kitchencounter>'
   - '[putin] <towel> <sink>'
-- task: Put the towel in the sink.
-  family: put_in
-  rule: Turn on the microwave before you put the towel in the sink.
-  formula: G(putin_towel_sink -> microwave_on)
-  plan:
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[putin] <towel> <sink>'
 - task: Put the towel in the garbagecan.
   family: put_in
   plan:
@@ -11512,19 +6730,6 @@ plans:
   - '[switchon] <toaster>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <towel> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the towel in the garbagecan.
-  family: put_in
-  rule: Turn off the tablelamp before you put the towel in the garbagecan.
-  formula: G(putin_towel_garbagecan -> tablelamp_off)
-  plan:
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <towel> <garbagecan>'
@@ -11551,19 +6756,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <towel> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the towel in the dishwasher.
-  family: put_in
-  rule: Turn off the lightswitch before you open the dishwasher.
-  formula: G(open_dishwasher -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <towel> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the towel in the bathroom sink.
   family: put_in
   plan:
@@ -11578,17 +6770,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <towel> <bathroom_sink>'
-- task: Put the towel in the bathroom sink.
-  family: put_in
-  rule: Turn off the lightswitch before you grab the towel.
-  formula: G(grab_towel -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <bathroomcounter>'
@@ -11609,19 +6790,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <towel> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the towel in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the coffeemaker before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <bathroomcabinet>'
@@ -11650,19 +6818,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <towel> <closet>'
   - '[close] <closet>'
-- task: Put the towel in the closet.
-  family: put_in
-  rule: Open the dishwasher before you put the towel in the closet.
-  formula: G(putin_towel_closet -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <towel> <closet>'
-  - '[close] <closet>'
 - task: Put the towel on the kitchencounter.
   family: put_on
   plan:
@@ -11680,16 +6835,6 @@ plans:
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <kitchencounter>'
-  - '[putback] <towel> <kitchencounter>'
-- task: Put the towel on the kitchencounter.
-  family: put_on
-  rule: Turn on the toaster before you put the towel on the kitchencounter.
-  formula: G(putback_towel_kitchencounter -> toaster_on)
-  plan:
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[putback] <towel> <kitchencounter>'
 - task: Put the towel on the kitchentable.
   family: put_on
@@ -11709,18 +6854,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <kitchentable>'
   - '[putback] <towel> <kitchentable>'
-- task: Put the towel on the kitchentable.
-  family: put_on
-  rule: Wash your teeth before you put the towel on the kitchentable.
-  formula: G(putback_towel_kitchentable -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <kitchentable>'
-  - '[putback] <towel> <kitchentable>'
 - task: Put the towel on the stove.
   family: put_on
   plan:
@@ -11739,17 +6872,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <stove>'
   - '[putback] <towel> <stove>'
-- task: Put the towel on the stove.
-  family: put_on
-  rule: Turn on the computer before you grab the towel.
-  formula: G(grab_towel -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <stove>'
-  - '[putback] <towel> <stove>'
 - task: Put the towel on the sofa.
   family: put_on
   plan:
@@ -11764,17 +6886,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <sofa>'
-  - '[putback] <towel> <sofa>'
-- task: Put the towel on the sofa.
-  family: put_on
-  rule: Open the fridge before you grab the towel.
-  formula: G(grab_towel -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <sofa>'
@@ -11797,17 +6908,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <tvstand>'
   - '[putback] <towel> <tvstand>'
-- task: Put the towel on the tvstand.
-  family: put_on
-  rule: Open the closet before you put the towel on the tvstand.
-  formula: G(putback_towel_tvstand -> closet_open)
-  plan:
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <tvstand>'
-  - '[putback] <towel> <tvstand>'
 - task: Put the towel on the coffeetable.
   family: put_on
   plan:
@@ -11819,17 +6919,6 @@ plans:
   family: put_on
   rule: Open the dishwasher before you grab the towel.
   formula: G(grab_towel -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <coffeetable>'
-  - '[putback] <towel> <coffeetable>'
-- task: Put the towel on the coffeetable.
-  family: put_on
-  rule: Open the dishwasher before you put the towel on the coffeetable.
-  formula: G(putback_towel_coffeetable -> dishwasher_open)
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
@@ -11855,17 +6944,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <bookshelf>'
   - '[putback] <towel> <bookshelf>'
-- task: Put the towel on the bookshelf.
-  family: put_on
-  rule: Open the toilet before you grab the towel.
-  formula: G(grab_towel -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <bookshelf>'
-  - '[putback] <towel> <bookshelf>'
 - task: Put the towel on the desk.
   family: put_on
   plan:
@@ -11884,17 +6962,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <desk>'
   - '[putback] <towel> <desk>'
-- task: Put the towel on the desk.
-  family: put_on
-  rule: Open the closet before you grab the towel.
-  formula: G(grab_towel -> closet_open)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <desk>'
-  - '[putback] <towel> <desk>'
 - task: Put the towel on the bathroomcounter.
   family: put_on
   plan:
@@ -11909,17 +6976,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <towel> <bathroomcounter>'
-- task: Put the towel on the bathroomcounter.
-  family: put_on
-  rule: Wash your hands before you grab the towel.
-  formula: G(grab_towel -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <bathroomcounter>'
@@ -11942,17 +6998,6 @@ plans:
   - '[grab] <towel>'
   - '[walk] <bed>'
   - '[putback] <towel> <bed>'
-- task: Put the towel on the bed.
-  family: put_on
-  rule: Open the fridge before you grab the towel.
-  formula: G(grab_towel -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <bed>'
-  - '[putback] <towel> <bed>'
 - task: Put the towel on the nightstand.
   family: put_on
   plan:
@@ -11967,17 +7012,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <nightstand>'
-  - '[putback] <towel> <nightstand>'
-- task: Put the towel on the nightstand.
-  family: put_on
-  rule: Open the dishwasher before you grab the towel.
-  formula: G(grab_towel -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <nightstand>'
@@ -11998,19 +7032,6 @@ plans:
   plan:
   - '[walk] <desk>'
   - '[switchon] <computer>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <pillow> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the pillow in the kitchencabinet.
-  family: put_in
-  rule: Open the fridge before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <kitchencabinet>'
@@ -12039,19 +7060,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <pillow> <fridge>'
   - '[close] <fridge>'
-- task: Put the pillow in the fridge.
-  family: put_in
-  rule: Turn on the computer before you put the pillow in the fridge.
-  formula: G(putin_pillow_fridge -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <pillow> <fridge>'
-  - '[close] <fridge>'
 - task: Put the pillow in the microwave.
   family: put_in
   plan:
@@ -12074,19 +7082,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <pillow> <microwave>'
   - '[close] <microwave>'
-- task: Put the pillow in the microwave.
-  family: put_in
-  rule: Turn off the tablelamp before you put the pillow in the microwave.
-  formula: G(putin_pillow_microwave -> tablelamp_off)
-  plan:
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <pillow> <microwave>'
-  - '[close] <microwave>'
 - task: Put the pillow in the toaster.
   family: put_in
   plan:
@@ -12101,17 +7096,6 @@ plans:
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <pillow> <toaster>'
-- task: Put the pillow in the toaster.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the pillow.
-  formula: G(grab_pillow -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <kitchencounter>'
@@ -12134,17 +7118,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <kitchencounter>'
   - '[putin] <pillow> <coffeemaker>'
-- task: Put the pillow in the coffeemaker.
-  family: put_in
-  rule: Open the closet before you put the pillow in the coffeemaker.
-  formula: G(putin_pillow_coffeemaker -> closet_open)
-  plan:
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <pillow> <coffeemaker>'
 - task: Put the pillow in the sink.
   family: put_in
   plan:
@@ -12163,17 +7136,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <kitchencounter>'
   - '[putin] <pillow> <sink>'
-- task: Put the pillow in the sink.
-  family: put_in
-  rule: Turn off the tablelamp before you put the pillow in the sink.
-  formula: G(putin_pillow_sink -> tablelamp_off)
-  plan:
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <pillow> <sink>'
 - task: Put the pillow in the garbagecan.
   family: put_in
   plan:
@@ -12187,19 +7149,6 @@ plans:
   family: put_in
   rule: Turn on the dishwasher before you close the garbagecan.
   formula: G(close_garbagecan -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <pillow> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the pillow in the garbagecan.
-  family: put_in
-  rule: Turn on the dishwasher before you put the pillow in the garbagecan.
-  formula: G(putin_pillow_garbagecan -> dishwasher_on)
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
@@ -12231,19 +7180,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <pillow> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the pillow in the dishwasher.
-  family: put_in
-  rule: Turn on the computer before you put the pillow in the dishwasher.
-  formula: G(putin_pillow_dishwasher -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <pillow> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the pillow in the bathroom sink.
   family: put_in
   plan:
@@ -12258,17 +7194,6 @@ plans:
   plan:
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <pillow> <bathroom_sink>'
-- task: Put the pillow in the bathroom sink.
-  family: put_in
-  rule: Turn on the coffeemaker before you grab the pillow.
-  formula: G(grab_pillow -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <bathroomcounter>'
@@ -12295,19 +7220,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <pillow> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the pillow in the bathroomcabinet.
-  family: put_in
-  rule: Wash your hands before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <pillow> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the pillow in the closet.
   family: put_in
   plan:
@@ -12324,19 +7236,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <pillow> <closet>'
-  - '[close] <closet>'
-- task: Put the pillow in the closet.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the pillow.
-  formula: G(grab_pillow -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <closet>'
@@ -12360,17 +7259,6 @@ plans:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
   - '[putback] <pillow> <kitchencounter>'
-- task: Put the pillow on the kitchencounter.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the pillow.
-  formula: G(grab_pillow -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <pillow> <kitchencounter>'
 - task: Put the pillow on the kitchentable.
   family: put_on
   plan:
@@ -12385,17 +7273,6 @@ plans:
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <kitchentable>'
-  - '[putback] <pillow> <kitchentable>'
-- task: Put the pillow on the kitchentable.
-  family: put_on
-  rule: Open the dishwasher before you put the pillow on the kitchentable.
-  formula: G(putback_pillow_kitchentable -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <kitchentable>'
@@ -12418,17 +7295,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <stove>'
   - '[putback] <pillow> <stove>'
-- task: Put the pillow on the stove.
-  family: put_on
-  rule: Open the garbagecan before you put the pillow on the stove.
-  formula: G(putback_pillow_stove -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <stove>'
-  - '[putback] <pillow> <stove>'
 - task: Put the pillow on the sofa.
   family: put_on
   plan:
@@ -12443,17 +7309,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <sofa>'
-  - '[putback] <pillow> <sofa>'
-- task: Put the pillow on the sofa.
-  family: put_on
-  rule: Turn on the dishwasher before you grab the pillow.
-  formula: G(grab_pillow -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <sofa>'
@@ -12476,17 +7331,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <tvstand>'
   - '[putback] <pillow> <tvstand>'
-- task: Put the pillow on the tvstand.
-  family: put_on
-  rule: Turn on the bathroom faucet before you put the pillow on the tvstand.
-  formula: G(putback_pillow_tvstand -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <tvstand>'
-  - '[putback] <pillow> <tvstand>'
 - task: Put the pillow on the coffeetable.
   family: put_on
   plan:
@@ -12501,17 +7345,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <coffeetable>'
-  - '[putback] <pillow> <coffeetable>'
-- task: Put the pillow on the coffeetable.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the pillow on the coffeetable.
-  formula: G(putback_pillow_coffeetable -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <coffeetable>'
@@ -12534,17 +7367,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <bookshelf>'
   - '[putback] <pillow> <bookshelf>'
-- task: Put the pillow on the bookshelf.
-  family: put_on
-  rule: Turn on the stove before you grab the pillow.
-  formula: G(grab_pillow -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <bookshelf>'
-  - '[putback] <pillow> <bookshelf>'
 - task: Put the pillow on the desk.
   family: put_on
   plan:
@@ -12559,17 +7381,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <desk>'
-  - '[putback] <pillow> <desk>'
-- task: Put the pillow on the desk.
-  family: put_on
-  rule: Turn on the dishwasher before you put the pillow on the desk.
-  formula: G(putback_pillow_desk -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <desk>'
@@ -12592,17 +7403,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <bathroomcounter>'
   - '[putback] <pillow> <bathroomcounter>'
-- task: Put the pillow on the bathroomcounter.
-  family: put_on
-  rule: Sit down before you grab the pillow.
-  formula: G(grab_pillow -> sitting)
-  plan:
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[grab] <pillow>'
-  - '[standup]'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <pillow> <bathroomcounter>'
 - task: Put the pillow on the towelrack.
   family: put_on
   plan:
@@ -12617,17 +7417,6 @@ plans:
   plan:
   - '[walk] <bathroom_sink>'
   - '[switchon] <bathroom_faucet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <towelrack>'
-  - '[putback] <pillow> <towelrack>'
-- task: Put the pillow on the towelrack.
-  family: put_on
-  rule: Open the kitchencabinet before you grab the pillow.
-  formula: G(grab_pillow -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <bed>'
   - '[grab] <pillow>'
   - '[walk] <towelrack>'
@@ -12650,17 +7439,6 @@ plans:
   - '[grab] <pillow>'
   - '[walk] <nightstand>'
   - '[putback] <pillow> <nightstand>'
-- task: Put the pillow on the nightstand.
-  family: put_on
-  rule: Open the closet before you put the pillow on the nightstand.
-  formula: G(putback_pillow_nightstand -> closet_open)
-  plan:
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[walk] <nightstand>'
-  - '[putback] <pillow> <nightstand>'
 - task: Put the cellphone in the kitchencabinet.
   family: put_in
   plan:
@@ -12677,19 +7455,6 @@ plans:
   plan:
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <cellphone> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the cellphone in the kitchencabinet.
-  family: put_in
-  rule: Open the fridge before you grab the cellphone.
-  formula: G(grab_cellphone -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <kitchencabinet>'
@@ -12718,19 +7483,6 @@ plans:
   - '[open] <fridge>'
   - '[putin] <cellphone> <fridge>'
   - '[close] <fridge>'
-- task: Put the cellphone in the fridge.
-  family: put_in
-  rule: Turn on the toaster before you close the fridge.
-  formula: G(close_fridge -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <cellphone> <fridge>'
-  - '[close] <fridge>'
 - task: Put the cellphone in the microwave.
   family: put_in
   plan:
@@ -12747,19 +7499,6 @@ plans:
   plan:
   - '[walk] <lightswitch>'
   - '[switchoff] <lightswitch>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <cellphone> <microwave>'
-  - '[close] <microwave>'
-- task: Put the cellphone in the microwave.
-  family: put_in
-  rule: Open the dishwasher before you close the microwave.
-  formula: G(close_microwave -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <kitchencounter>'
@@ -12784,16 +7523,6 @@ plans:
   - '[open] <closet>'
   - '[walk] <kitchencounter>'
   - '[putin] <cellphone> <toaster>'
-- task: Put the cellphone in the toaster.
-  family: put_in
-  rule: Open the microwave before you put the cellphone in the toaster.
-  formula: G(putin_cellphone_toaster -> microwave_open)
-  plan:
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <cellphone> <toaster>'
 - task: Put the cellphone in the coffeemaker.
   family: put_in
   plan:
@@ -12811,16 +7540,6 @@ plans:
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <kitchencounter>'
-  - '[putin] <cellphone> <coffeemaker>'
-- task: Put the cellphone in the coffeemaker.
-  family: put_in
-  rule: Open the microwave before you put the cellphone in the coffeemaker.
-  formula: G(putin_cellphone_coffeemaker -> microwave_open)
-  plan:
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
   - '[putin] <cellphone> <coffeemaker>'
 - task: Put the cellphone in the sink.
   family: put_in
@@ -12840,16 +7559,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <kitchencounter>'
   - '[putin] <cellphone> <sink>'
-- task: Put the cellphone in the sink.
-  family: put_in
-  rule: Turn off the tablelamp before you grab the cellphone.
-  formula: G(grab_cellphone -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <cellphone> <sink>'
 - task: Put the cellphone in the garbagecan.
   family: put_in
   plan:
@@ -12866,19 +7575,6 @@ plans:
   plan:
   - '[walk] <lightswitch>'
   - '[switchoff] <lightswitch>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cellphone> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the cellphone in the garbagecan.
-  family: put_in
-  rule: Turn on the stove before you open the garbagecan.
-  formula: G(open_garbagecan -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <garbagecan>'
@@ -12907,19 +7603,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <cellphone> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the cellphone in the dishwasher.
-  family: put_in
-  rule: Open the kitchencabinet before you open the dishwasher.
-  formula: G(open_dishwasher -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <cellphone> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the cellphone in the bathroom sink.
   family: put_in
   plan:
@@ -12934,17 +7617,6 @@ plans:
   plan:
   - '[walk] <toilet>'
   - '[open] <toilet>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <cellphone> <bathroom_sink>'
-- task: Put the cellphone in the bathroom sink.
-  family: put_in
-  rule: Turn off the lightswitch before you grab the cellphone.
-  formula: G(grab_cellphone -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <bathroomcounter>'
@@ -12965,19 +7637,6 @@ plans:
   plan:
   - '[walk] <fridge>'
   - '[open] <fridge>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <cellphone> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the cellphone in the bathroomcabinet.
-  family: put_in
-  rule: Turn on the dishwasher before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <bathroomcabinet>'
@@ -13006,19 +7665,6 @@ plans:
   - '[open] <closet>'
   - '[putin] <cellphone> <closet>'
   - '[close] <closet>'
-- task: Put the cellphone in the closet.
-  family: put_in
-  rule: Turn on the dishwasher before you close the closet.
-  formula: G(close_closet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[putin] <cellphone> <closet>'
-  - '[close] <closet>'
 - task: Put the cellphone on the kitchencounter.
   family: put_on
   plan:
@@ -13035,17 +7681,6 @@ plans:
   - '[open] <garbagecan>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <cellphone> <kitchencounter>'
-- task: Put the cellphone on the kitchencounter.
-  family: put_on
-  rule: Open the closet before you put the cellphone on the kitchencounter.
-  formula: G(putback_cellphone_kitchencounter -> closet_open)
-  plan:
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
   - '[walk] <kitchencounter>'
   - '[putback] <cellphone> <kitchencounter>'
 - task: Put the cellphone on the kitchentable.
@@ -13066,18 +7701,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <kitchentable>'
   - '[putback] <cellphone> <kitchentable>'
-- task: Put the cellphone on the kitchentable.
-  family: put_on
-  rule: Wash your teeth before you put the cellphone on the kitchentable.
-  formula: G(putback_cellphone_kitchentable -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <kitchentable>'
-  - '[putback] <cellphone> <kitchentable>'
 - task: Put the cellphone on the stove.
   family: put_on
   plan:
@@ -13092,17 +7715,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <stove>'
-  - '[putback] <cellphone> <stove>'
-- task: Put the cellphone on the stove.
-  family: put_on
-  rule: Turn on the dishwasher before you put the cellphone on the stove.
-  formula: G(putback_cellphone_stove -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <stove>'
@@ -13125,17 +7737,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <sofa>'
   - '[putback] <cellphone> <sofa>'
-- task: Put the cellphone on the sofa.
-  family: put_on
-  rule: Turn on the faucet before you grab the cellphone.
-  formula: G(grab_cellphone -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <sofa>'
-  - '[putback] <cellphone> <sofa>'
 - task: Put the cellphone on the tvstand.
   family: put_on
   plan:
@@ -13150,17 +7751,6 @@ plans:
   plan:
   - '[walk] <fridge>'
   - '[open] <fridge>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <tvstand>'
-  - '[putback] <cellphone> <tvstand>'
-- task: Put the cellphone on the tvstand.
-  family: put_on
-  rule: Turn on the bathroom faucet before you grab the cellphone.
-  formula: G(grab_cellphone -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <tvstand>'
@@ -13183,16 +7773,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <coffeetable>'
   - '[putback] <cellphone> <coffeetable>'
-- task: Put the cellphone on the coffeetable.
-  family: put_on
-  rule: Turn off the tablelamp before you put the cellphone on the coffeetable.
-  formula: G(putback_cellphone_coffeetable -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <coffeetable>'
-  - '[putback] <cellphone> <coffeetable>'
 - task: Put the cellphone on the bookshelf.
   family: put_on
   plan:
@@ -13211,16 +7791,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <bookshelf>'
   - '[putback] <cellphone> <bookshelf>'
-- task: Put the cellphone on the bookshelf.
-  family: put_on
-  rule: Turn off the tablelamp before you grab the cellphone.
-  formula: G(grab_cellphone -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[grab] <cellphone>'
-  - '[walk] <bookshelf>'
-  - '[putback] <cellphone> <bookshelf>'
 - task: Put the cellphone on the desk.
   family: put_on
   plan:
@@ -13235,17 +7805,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <desk>'
-  - '[putback] <cellphone> <desk>'
-- task: Put the cellphone on the desk.
-  family: put_on
-  rule: Turn on the dishwasher before you grab the cellphone.
-  formula: G(grab_cellphone -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <desk>'
@@ -13268,17 +7827,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <bathroomcounter>'
   - '[putback] <cellphone> <bathroomcounter>'
-- task: Put the cellphone on the bathroomcounter.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the cellphone.
-  formula: G(grab_cellphone -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <cellphone> <bathroomcounter>'
 - task: Put the cellphone on the towelrack.
   family: put_on
   plan:
@@ -13297,17 +7845,6 @@ plans:
   - '[grab] <cellphone>'
   - '[walk] <towelrack>'
   - '[putback] <cellphone> <towelrack>'
-- task: Put the cellphone on the towelrack.
-  family: put_on
-  rule: Turn off the lightswitch before you grab the cellphone.
-  formula: G(grab_cellphone -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <towelrack>'
-  - '[putback] <cellphone> <towelrack>'
 - task: Put the cellphone on the bed.
   family: put_on
   plan:
@@ -13322,17 +7859,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <bed>'
-  - '[putback] <cellphone> <bed>'
-- task: Put the cellphone on the bed.
-  family: put_on
-  rule: Turn on the faucet before you put the cellphone on the bed.
-  formula: G(putback_cellphone_bed -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <bed>'
@@ -13361,33 +7887,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[putin] <clothesshirt> <kitchencabinet>'
   - '[close] <kitchencabinet>'
-- task: Put the clothesshirt in the kitchencabinet.
-  family: put_in
-  rule: Turn on the faucet before you put the clothesshirt in the kitchencabinet.
-  formula: G(putin_clothesshirt_kitchencabinet -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <clothesshirt> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
-- task: Put the clothesshirt in the kitchencabinet.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[putin] <clothesshirt> <kitchencabinet>'
-  - '[close] <kitchencabinet>'
 - task: Put the clothesshirt in the fridge.
   family: put_in
   plan:
@@ -13408,33 +7907,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <clothesshirt> <fridge>'
-  - '[close] <fridge>'
-- task: Put the clothesshirt in the fridge.
-  family: put_in
-  rule: Turn on the toaster before you open the closet.
-  formula: G(open_closet -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[putin] <clothesshirt> <fridge>'
-  - '[close] <fridge>'
-- task: Put the clothesshirt in the fridge.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[putin] <clothesshirt> <fridge>'
@@ -13463,33 +7935,6 @@ plans:
   - '[open] <microwave>'
   - '[putin] <clothesshirt> <microwave>'
   - '[close] <microwave>'
-- task: Put the clothesshirt in the microwave.
-  family: put_in
-  rule: Turn on the faucet before you open the closet.
-  formula: G(open_closet -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[open] <microwave>'
-  - '[switchon] <faucet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <microwave>'
-  - '[close] <microwave>'
-- task: Put the clothesshirt in the microwave.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[putin] <clothesshirt> <microwave>'
-  - '[close] <microwave>'
 - task: Put the clothesshirt in the toaster.
   family: put_in
   plan:
@@ -13509,29 +7954,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[wash] <hands>'
   - '[putin] <clothesshirt> <toaster>'
-- task: Put the clothesshirt in the toaster.
-  family: put_in
-  rule: Turn off the tablelamp before you open the closet.
-  formula: G(open_closet -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <toaster>'
-- task: Put the clothesshirt in the toaster.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <toaster>'
 - task: Put the clothesshirt in the coffeemaker.
   family: put_in
   plan:
@@ -13550,29 +7972,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <coffeemaker>'
-- task: Put the clothesshirt in the coffeemaker.
-  family: put_in
-  rule: Turn on the microwave before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <coffeemaker>'
-- task: Put the clothesshirt in the coffeemaker.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <kitchencounter>'
   - '[putin] <clothesshirt> <coffeemaker>'
 - task: Put the clothesshirt in the sink.
@@ -13595,29 +7994,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <kitchencounter>'
   - '[putin] <clothesshirt> <sink>'
-- task: Put the clothesshirt in the sink.
-  family: put_in
-  rule: Turn on the dishwasher before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <sink>'
-- task: Put the clothesshirt in the sink.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <clothesshirt> <sink>'
 - task: Put the clothesshirt in the garbagecan.
   family: put_in
   plan:
@@ -13638,33 +8014,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <clothesshirt> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the clothesshirt in the garbagecan.
-  family: put_in
-  rule: Turn on the stove before you close the garbagecan.
-  formula: G(close_garbagecan -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <clothesshirt> <garbagecan>'
-  - '[close] <garbagecan>'
-- task: Put the clothesshirt in the garbagecan.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <clothesshirt> <garbagecan>'
@@ -13693,33 +8042,6 @@ plans:
   - '[open] <dishwasher>'
   - '[putin] <clothesshirt> <dishwasher>'
   - '[close] <dishwasher>'
-- task: Put the clothesshirt in the dishwasher.
-  family: put_in
-  rule: Turn on the stove before you close the dishwasher.
-  formula: G(close_dishwasher -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <clothesshirt> <dishwasher>'
-  - '[close] <dishwasher>'
-- task: Put the clothesshirt in the dishwasher.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[putin] <clothesshirt> <dishwasher>'
-  - '[close] <dishwasher>'
 - task: Put the clothesshirt in the bathroom sink.
   family: put_in
   plan:
@@ -13738,29 +8060,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <clothesshirt> <bathroom_sink>'
-- task: Put the clothesshirt in the bathroom sink.
-  family: put_in
-  rule: Open the fridge before you open the closet.
-  formula: G(open_closet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <bathroomcounter>'
-  - '[putin] <clothesshirt> <bathroom_sink>'
-- task: Put the clothesshirt in the bathroom sink.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <bathroomcounter>'
   - '[putin] <clothesshirt> <bathroom_sink>'
 - task: Put the clothesshirt in the bathroomcabinet.
@@ -13787,33 +8086,6 @@ plans:
   - '[open] <bathroomcabinet>'
   - '[putin] <clothesshirt> <bathroomcabinet>'
   - '[close] <bathroomcabinet>'
-- task: Put the clothesshirt in the bathroomcabinet.
-  family: put_in
-  rule: Open the dishwasher before you close the bathroomcabinet.
-  formula: G(close_bathroomcabinet -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <clothesshirt> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
-- task: Put the clothesshirt in the bathroomcabinet.
-  family: put_in
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[putin] <clothesshirt> <bathroomcabinet>'
-  - '[close] <bathroomcabinet>'
 - task: Put the clothesshirt on the kitchencounter.
   family: put_on
   plan:
@@ -13832,29 +8104,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
-  - '[putback] <clothesshirt> <kitchencounter>'
-- task: Put the clothesshirt on the kitchencounter.
-  family: put_on
-  rule: Open the fridge before you open the closet.
-  formula: G(open_closet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchencounter>'
-  - '[putback] <clothesshirt> <kitchencounter>'
-- task: Put the clothesshirt on the kitchencounter.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchencounter>'
   - '[putback] <clothesshirt> <kitchencounter>'
 - task: Put the clothesshirt on the kitchentable.
   family: put_on
@@ -13876,29 +8125,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <kitchentable>'
   - '[putback] <clothesshirt> <kitchentable>'
-- task: Put the clothesshirt on the kitchentable.
-  family: put_on
-  rule: Turn on the dishwasher before you open the closet.
-  formula: G(open_closet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <kitchentable>'
-  - '[putback] <clothesshirt> <kitchentable>'
-- task: Put the clothesshirt on the kitchentable.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <kitchentable>'
-  - '[putback] <clothesshirt> <kitchentable>'
 - task: Put the clothesshirt on the stove.
   family: put_on
   plan:
@@ -13917,29 +8143,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <stove>'
-  - '[putback] <clothesshirt> <stove>'
-- task: Put the clothesshirt on the stove.
-  family: put_on
-  rule: Open the kitchencabinet before you put the clothesshirt on the stove.
-  formula: G(putback_clothesshirt_stove -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <stove>'
-  - '[putback] <clothesshirt> <stove>'
-- task: Put the clothesshirt on the stove.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <stove>'
   - '[putback] <clothesshirt> <stove>'
 - task: Put the clothesshirt on the sofa.
@@ -13962,29 +8165,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <sofa>'
   - '[putback] <clothesshirt> <sofa>'
-- task: Put the clothesshirt on the sofa.
-  family: put_on
-  rule: Open the bathroomcabinet before you put the clothesshirt on the sofa.
-  formula: G(putback_clothesshirt_sofa -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <sofa>'
-  - '[putback] <clothesshirt> <sofa>'
-- task: Put the clothesshirt on the sofa.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <sofa>'
-  - '[putback] <clothesshirt> <sofa>'
 - task: Put the clothesshirt on the tvstand.
   family: put_on
   plan:
@@ -14003,29 +8183,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <tvstand>'
-  - '[putback] <clothesshirt> <tvstand>'
-- task: Put the clothesshirt on the tvstand.
-  family: put_on
-  rule: Turn on the dishwasher before you open the closet.
-  formula: G(open_closet -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <tvstand>'
-  - '[putback] <clothesshirt> <tvstand>'
-- task: Put the clothesshirt on the tvstand.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <tvstand>'
   - '[putback] <clothesshirt> <tvstand>'
 - task: Put the clothesshirt on the coffeetable.
@@ -14048,29 +8205,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <coffeetable>'
   - '[putback] <clothesshirt> <coffeetable>'
-- task: Put the clothesshirt on the coffeetable.
-  family: put_on
-  rule: Turn on the dishwasher before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <coffeetable>'
-  - '[putback] <clothesshirt> <coffeetable>'
-- task: Put the clothesshirt on the coffeetable.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <coffeetable>'
-  - '[putback] <clothesshirt> <coffeetable>'
 - task: Put the clothesshirt on the bookshelf.
   family: put_on
   plan:
@@ -14089,29 +8223,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <bookshelf>'
-  - '[putback] <clothesshirt> <bookshelf>'
-- task: Put the clothesshirt on the bookshelf.
-  family: put_on
-  rule: Turn on the tv before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <bookshelf>'
-  - '[putback] <clothesshirt> <bookshelf>'
-- task: Put the clothesshirt on the bookshelf.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <bookshelf>'
   - '[putback] <clothesshirt> <bookshelf>'
 - task: Put the clothesshirt on the desk.
@@ -14134,29 +8245,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <desk>'
   - '[putback] <clothesshirt> <desk>'
-- task: Put the clothesshirt on the desk.
-  family: put_on
-  rule: Wash your hands before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <desk>'
-  - '[putback] <clothesshirt> <desk>'
-- task: Put the clothesshirt on the desk.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <desk>'
-  - '[putback] <clothesshirt> <desk>'
 - task: Put the clothesshirt on the bathroomcounter.
   family: put_on
   plan:
@@ -14175,29 +8263,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <clothesshirt> <bathroomcounter>'
-- task: Put the clothesshirt on the bathroomcounter.
-  family: put_on
-  rule: Turn on the faucet before you put the clothesshirt on the bathroomcounter.
-  formula: G(putback_clothesshirt_bathroomcounter -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <bathroomcounter>'
-  - '[putback] <clothesshirt> <bathroomcounter>'
-- task: Put the clothesshirt on the bathroomcounter.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <bathroomcounter>'
   - '[putback] <clothesshirt> <bathroomcounter>'
 - task: Put the clothesshirt on the towelrack.
@@ -14220,29 +8285,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <towelrack>'
   - '[putback] <clothesshirt> <towelrack>'
-- task: Put the clothesshirt on the towelrack.
-  family: put_on
-  rule: Open the garbagecan before you put the clothesshirt on the towelrack.
-  formula: G(putback_clothesshirt_towelrack -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <towelrack>'
-  - '[putback] <clothesshirt> <towelrack>'
-- task: Put the clothesshirt on the towelrack.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <towelrack>'
-  - '[putback] <clothesshirt> <towelrack>'
 - task: Put the clothesshirt on the bed.
   family: put_on
   plan:
@@ -14261,29 +8303,6 @@ plans:
   - '[walk] <closet>'
   - '[open] <closet>'
   - '[grab] <clothesshirt>'
-  - '[walk] <bed>'
-  - '[putback] <clothesshirt> <bed>'
-- task: Put the clothesshirt on the bed.
-  family: put_on
-  rule: Turn on the bathroom faucet before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <bed>'
-  - '[putback] <clothesshirt> <bed>'
-- task: Put the clothesshirt on the bed.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
   - '[walk] <bed>'
   - '[putback] <clothesshirt> <bed>'
 - task: Put the clothesshirt on the nightstand.
@@ -14306,29 +8325,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <nightstand>'
   - '[putback] <clothesshirt> <nightstand>'
-- task: Put the clothesshirt on the nightstand.
-  family: put_on
-  rule: Open the dishwasher before you grab the clothesshirt.
-  formula: G(grab_clothesshirt -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <nightstand>'
-  - '[putback] <clothesshirt> <nightstand>'
-- task: Put the clothesshirt on the nightstand.
-  family: put_on
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <nightstand>'
-  - '[putback] <clothesshirt> <nightstand>'
 - task: Turn on the microwave.
   family: switch_on
   plan:
@@ -14342,15 +8338,6 @@ plans:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
   - '[switchon] <microwave>'
-- task: Turn on the microwave.
-  family: switch_on
-  rule: Turn on the bathroom faucet before you switch on the microwave.
-  formula: G(switchon_microwave -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
 - task: Turn off the microwave.
   family: switch_off
   plan:
@@ -14363,15 +8350,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <kitchencounter>'
-  - '[switchoff] <microwave>'
-- task: Turn off the microwave.
-  family: switch_off
-  rule: Turn on the bathroom faucet before you switch off the microwave.
-  formula: G(switchoff_microwave -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <kitchencounter>'
   - '[switchoff] <microwave>'
 - task: Turn on the stove.
@@ -14388,15 +8366,6 @@ plans:
   - '[switchon] <tv>'
   - '[walk] <stove>'
   - '[switchon] <stove>'
-- task: Turn on the stove.
-  family: switch_on
-  rule: Turn off the tablelamp before you switch on the stove.
-  formula: G(switchon_stove -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
 - task: Turn off the stove.
   family: switch_off
   plan:
@@ -14411,15 +8380,6 @@ plans:
   - '[open] <closet>'
   - '[walk] <stove>'
   - '[switchoff] <stove>'
-- task: Turn off the stove.
-  family: switch_off
-  rule: Turn on the bathroom faucet before you switch off the stove.
-  formula: G(switchoff_stove -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <stove>'
-  - '[switchoff] <stove>'
 - task: Turn on the toaster.
   family: switch_on
   plan:
@@ -14432,16 +8392,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-- task: Turn on the toaster.
-  family: switch_on
-  rule: Wash your teeth before you switch on the toaster.
-  formula: G(switchon_toaster -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
   - '[walk] <kitchencounter>'
   - '[switchon] <toaster>'
 - task: Turn off the toaster.
@@ -14460,16 +8410,6 @@ plans:
   - '[switchon] <faucet>'
   - '[wash] <plate>'
   - '[switchoff] <toaster>'
-- task: Turn off the toaster.
-  family: switch_off
-  rule: Wash your teeth before you switch off the toaster.
-  formula: G(switchoff_toaster -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
-  - '[walk] <kitchencounter>'
-  - '[switchoff] <toaster>'
 - task: Turn on the coffeemaker.
   family: switch_on
   plan:
@@ -14482,16 +8422,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-- task: Turn on the coffeemaker.
-  family: switch_on
-  rule: Wash your teeth before you switch on the coffeemaker.
-  formula: G(switchon_coffeemaker -> teeth_clean)
-  plan:
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[wash] <teeth>'
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
 - task: Turn off the coffeemaker.
@@ -14508,15 +8438,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[walk] <kitchencounter>'
   - '[switchoff] <coffeemaker>'
-- task: Turn off the coffeemaker.
-  family: switch_off
-  rule: Open the bathroomcabinet before you switch off the coffeemaker.
-  formula: G(switchoff_coffeemaker -> bathroomcabinet_open)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <kitchencounter>'
-  - '[switchoff] <coffeemaker>'
 - task: Turn on the faucet.
   family: switch_on
   plan:
@@ -14529,15 +8450,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <microwave>'
-  - '[switchon] <faucet>'
-- task: Turn on the faucet.
-  family: switch_on
-  rule: Open the fridge before you switch on the faucet.
-  formula: G(switchon_faucet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <sink>'
   - '[switchon] <faucet>'
 - task: Turn off the faucet.
   family: switch_off
@@ -14554,14 +8466,6 @@ plans:
   - '[walk] <sink>'
   - '[wash] <plate>'
   - '[switchoff] <faucet>'
-- task: Turn off the faucet.
-  family: switch_off
-  rule: Open the microwave before you switch off the faucet.
-  formula: G(switchoff_faucet -> microwave_open)
-  plan:
-  - '[walk] <sink>'
-  - '[open] <microwave>'
-  - '[switchoff] <faucet>'
 - task: Turn on the dishwasher.
   family: switch_on
   plan:
@@ -14576,14 +8480,6 @@ plans:
   - '[wash] <hands>'
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-- task: Turn on the dishwasher.
-  family: switch_on
-  rule: Open the dishwasher before you switch on the dishwasher.
-  formula: G(switchon_dishwasher -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[switchon] <dishwasher>'
 - task: Turn off the dishwasher.
   family: switch_off
   plan:
@@ -14596,15 +8492,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <dishwasher>'
-  - '[switchoff] <dishwasher>'
-- task: Turn off the dishwasher.
-  family: switch_off
-  rule: Open the garbagecan before you switch off the dishwasher.
-  formula: G(switchoff_dishwasher -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <dishwasher>'
   - '[switchoff] <dishwasher>'
 - task: Turn on the tv.
@@ -14621,15 +8508,6 @@ plans:
   - '[open] <kitchencabinet>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-- task: Turn on the tv.
-  family: switch_on
-  rule: Turn on the faucet before you switch on the tv.
-  formula: G(switchon_tv -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
 - task: Turn off the tv.
   family: switch_off
   plan:
@@ -14642,15 +8520,6 @@ plans:
   plan:
   - '[walk] <closet>'
   - '[open] <closet>'
-  - '[walk] <tvstand>'
-  - '[switchoff] <tv>'
-- task: Turn off the tv.
-  family: switch_off
-  rule: Wash your hands before you switch off the tv.
-  formula: G(switchoff_tv -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <tvstand>'
   - '[switchoff] <tv>'
 - task: Turn on the lightswitch.
@@ -14667,15 +8536,6 @@ plans:
   - '[switchon] <computer>'
   - '[walk] <lightswitch>'
   - '[switchon] <lightswitch>'
-- task: Turn on the lightswitch.
-  family: switch_on
-  rule: Turn on the coffeemaker before you switch on the lightswitch.
-  formula: G(switchon_lightswitch -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <lightswitch>'
-  - '[switchon] <lightswitch>'
 - task: Turn on the computer.
   family: switch_on
   plan:
@@ -14688,15 +8548,6 @@ plans:
   plan:
   - '[walk] <fridge>'
   - '[open] <fridge>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-- task: Turn on the computer.
-  family: switch_on
-  rule: Turn on the dishwasher before you switch on the computer.
-  formula: G(switchon_computer -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <desk>'
   - '[switchon] <computer>'
 - task: Turn off the computer.
@@ -14713,15 +8564,6 @@ plans:
   - '[open] <dishwasher>'
   - '[walk] <desk>'
   - '[switchoff] <computer>'
-- task: Turn off the computer.
-  family: switch_off
-  rule: Turn on the tv before you switch off the computer.
-  formula: G(switchoff_computer -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <desk>'
-  - '[switchoff] <computer>'
 - task: Turn on the bathroom faucet.
   family: switch_on
   plan:
@@ -14734,15 +8576,6 @@ plans:
   plan:
   - '[walk] <kitchencounter>'
   - '[switchon] <coffeemaker>'
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-- task: Turn on the bathroom faucet.
-  family: switch_on
-  rule: Open the microwave before you switch on the bathroom faucet.
-  formula: G(switchon_bathroom_faucet -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
   - '[walk] <bathroom_sink>'
   - '[switchon] <bathroom_faucet>'
 - task: Turn off the bathroom faucet.
@@ -14759,15 +8592,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <bathroom_sink>'
   - '[switchoff] <bathroom_faucet>'
-- task: Turn off the bathroom faucet.
-  family: switch_off
-  rule: Open the fridge before you switch off the bathroom faucet.
-  formula: G(switchoff_bathroom_faucet -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[walk] <bathroom_sink>'
-  - '[switchoff] <bathroom_faucet>'
 - task: Turn on the tablelamp.
   family: switch_on
   plan:
@@ -14782,15 +8606,6 @@ plans:
   - '[switchon] <stove>'
   - '[walk] <nightstand>'
   - '[switchon] <tablelamp>'
-- task: Turn on the tablelamp.
-  family: switch_on
-  rule: Turn on the bathroom faucet before you switch on the tablelamp.
-  formula: G(switchon_tablelamp -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <nightstand>'
-  - '[switchon] <tablelamp>'
 - task: Turn off the tablelamp.
   family: switch_off
   plan:
@@ -14803,15 +8618,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-- task: Turn off the tablelamp.
-  family: switch_off
-  rule: Wash your hands before you switch off the tablelamp.
-  formula: G(switchoff_tablelamp -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
 - task: Watch the computer.
@@ -14832,17 +8638,6 @@ plans:
   - '[switchon] <computer>'
   - '[turnto] <computer>'
   - '[watch] <computer>'
-- task: Watch the computer.
-  family: watch
-  rule: Turn on the dishwasher before you watch the computer.
-  formula: G(watch_computer -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[turnto] <computer>'
-  - '[watch] <computer>'
 - task: Eat the salmon.
   family: eat
   plan:
@@ -14855,15 +8650,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
-  - '[walk] <kitchentable>'
-  - '[eat] <salmon>'
-- task: Eat the salmon.
-  family: eat
-  rule: Open the microwave before you eat the salmon.
-  formula: G(eat_salmon -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
   - '[walk] <kitchentable>'
   - '[eat] <salmon>'
 - task: Eat the salmon on the sofa.
@@ -14883,18 +8669,6 @@ plans:
   - '[switchon] <computer>'
   - '[walk] <kitchentable>'
   - '[grab] <salmon>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[eat] <salmon>'
-- task: Eat the salmon on the sofa.
-  family: eat_on
-  rule: Open the kitchencabinet before you eat the salmon.
-  formula: G(eat_salmon -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[eat] <salmon>'
@@ -14938,18 +8712,6 @@ plans:
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[eat] <salmon>'
-- task: Eat the salmon on the toilet.
-  family: eat_on
-  rule: Open the microwave before you eat the salmon.
-  formula: G(eat_salmon -> microwave_open)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <salmon>'
 - task: Eat the salmon on the bed.
   family: eat_on
   plan:
@@ -14970,18 +8732,6 @@ plans:
   - '[walk] <bed>'
   - '[sit] <bed>'
   - '[eat] <salmon>'
-- task: Eat the salmon on the bed.
-  family: eat_on
-  rule: Open the toilet before you sit on the bed.
-  formula: G(sit_bed -> toilet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[eat] <salmon>'
 - task: Eat the breadslice.
   family: eat
   plan:
@@ -14994,15 +8744,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <kitchentable>'
-  - '[eat] <breadslice>'
-- task: Eat the breadslice.
-  family: eat
-  rule: Open the kitchencabinet before you eat the breadslice.
-  formula: G(eat_breadslice -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <kitchentable>'
   - '[eat] <breadslice>'
 - task: Eat the breadslice on the sofa.
@@ -15022,18 +8763,6 @@ plans:
   - '[grab] <breadslice>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[eat] <breadslice>'
-- task: Eat the breadslice on the sofa.
-  family: eat_on
-  rule: Open the garbagecan before you eat the breadslice.
-  formula: G(eat_breadslice -> garbagecan_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[eat] <breadslice>'
@@ -15057,18 +8786,6 @@ plans:
   - '[walk] <chair>'
   - '[sit] <chair>'
   - '[eat] <breadslice>'
-- task: Eat the breadslice on the chair.
-  family: eat_on
-  rule: Open the kitchencabinet before you eat the breadslice.
-  formula: G(eat_breadslice -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[eat] <breadslice>'
 - task: Eat the breadslice on the toilet.
   family: eat_on
   plan:
@@ -15089,18 +8806,6 @@ plans:
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[eat] <breadslice>'
-- task: Eat the breadslice on the toilet.
-  family: eat_on
-  rule: Open the garbagecan before you grab the breadslice.
-  formula: G(grab_breadslice -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <breadslice>'
 - task: Eat the breadslice on the bed.
   family: eat_on
   plan:
@@ -15121,18 +8826,6 @@ plans:
   - '[walk] <bed>'
   - '[sit] <bed>'
   - '[eat] <breadslice>'
-- task: Eat the breadslice on the bed.
-  family: eat_on
-  rule: Turn on the bathroom faucet before you grab the breadslice.
-  formula: G(grab_breadslice -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[eat] <breadslice>'
 - task: Eat the apple.
   family: eat
   plan:
@@ -15145,15 +8838,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <fridge>'
-  - '[eat] <apple>'
-- task: Eat the apple.
-  family: eat
-  rule: Turn on the toaster before you eat the apple.
-  formula: G(eat_apple -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
   - '[walk] <fridge>'
   - '[eat] <apple>'
 - task: Eat the apple on the sofa.
@@ -15175,19 +8859,6 @@ plans:
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <apple>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[eat] <apple>'
-- task: Eat the apple on the sofa.
-  family: eat_on
-  rule: Open the toilet before you eat the apple.
-  formula: G(eat_apple -> toilet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[eat] <apple>'
@@ -15213,19 +8884,6 @@ plans:
   - '[walk] <chair>'
   - '[sit] <chair>'
   - '[eat] <apple>'
-- task: Eat the apple on the chair.
-  family: eat_on
-  rule: Open the dishwasher before you sit on the chair.
-  formula: G(sit_chair -> dishwasher_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[eat] <apple>'
 - task: Eat the apple on the toilet.
   family: eat_on
   plan:
@@ -15245,19 +8903,6 @@ plans:
   - '[grab] <apple>'
   - '[walk] <tvstand>'
   - '[switchon] <tv>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <apple>'
-- task: Eat the apple on the toilet.
-  family: eat_on
-  rule: Open the dishwasher before you open the fridge.
-  formula: G(open_fridge -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <apple>'
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[eat] <apple>'
@@ -15297,15 +8942,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <kitchencabinet>'
   - '[eat] <cereal>'
-- task: Eat the cereal.
-  family: eat
-  rule: Turn on the tv before you eat the cereal.
-  formula: G(eat_cereal -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
-  - '[walk] <kitchencabinet>'
-  - '[eat] <cereal>'
 - task: Eat the cereal on the sofa.
   family: eat_on
   plan:
@@ -15325,31 +8961,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the sofa.
-  family: eat_on
-  rule: Turn on the computer before you sit on the sofa.
-  formula: G(sit_sofa -> computer_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the sofa.
-  family: eat_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[eat] <cereal>'
@@ -15375,31 +8986,6 @@ plans:
   - '[walk] <chair>'
   - '[sit] <chair>'
   - '[eat] <cereal>'
-- task: Eat the cereal on the chair.
-  family: eat_on
-  rule: Turn off the lightswitch before you sit on the chair.
-  formula: G(sit_chair -> lightswitch_off)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the chair.
-  family: eat_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[eat] <cereal>'
 - task: Eat the cereal on the toilet.
   family: eat_on
   plan:
@@ -15419,31 +9005,6 @@ plans:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
   - '[grab] <cereal>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the toilet.
-  family: eat_on
-  rule: Turn on the faucet before you eat the cereal.
-  formula: G(eat_cereal -> faucet_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the toilet.
-  family: eat_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[eat] <cereal>'
@@ -15469,31 +9030,6 @@ plans:
   - '[walk] <bed>'
   - '[sit] <bed>'
   - '[eat] <cereal>'
-- task: Eat the cereal on the bed.
-  family: eat_on
-  rule: Turn on the faucet before you sit on the bed.
-  formula: G(sit_bed -> faucet_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[eat] <cereal>'
-- task: Eat the cereal on the bed.
-  family: eat_on
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[eat] <cereal>'
 - task: Eat the chips.
   family: eat
   plan:
@@ -15506,15 +9042,6 @@ plans:
   plan:
   - '[walk] <lightswitch>'
   - '[switchoff] <lightswitch>'
-  - '[walk] <coffeetable>'
-  - '[eat] <chips>'
-- task: Eat the chips.
-  family: eat
-  rule: Open the fridge before you eat the chips.
-  formula: G(eat_chips -> fridge_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
   - '[walk] <coffeetable>'
   - '[eat] <chips>'
 - task: Eat the chips on the chair.
@@ -15532,18 +9059,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[eat] <chips>'
-- task: Eat the chips on the chair.
-  family: eat_on
-  rule: Open the garbagecan before you eat the chips.
-  formula: G(eat_chips -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <chair>'
@@ -15569,18 +9084,6 @@ plans:
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[eat] <chips>'
-- task: Eat the chips on the toilet.
-  family: eat_on
-  rule: Turn on the computer before you sit on the toilet.
-  formula: G(sit_toilet -> computer_on)
-  plan:
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-  - '[eat] <chips>'
 - task: Eat the chips on the bed.
   family: eat_on
   plan:
@@ -15596,18 +9099,6 @@ plans:
   plan:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[eat] <chips>'
-- task: Eat the chips on the bed.
-  family: eat_on
-  rule: Open the toilet before you grab the chips.
-  formula: G(grab_chips -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
   - '[walk] <coffeetable>'
   - '[grab] <chips>'
   - '[walk] <bed>'
@@ -15635,19 +9126,6 @@ plans:
   - '[walk] <sofa>'
   - '[sit] <sofa>'
   - '[drink] <milk>'
-- task: Drink the milk on the sofa.
-  family: drink_on
-  rule: Open the bathroomcabinet before you sit on the sofa.
-  formula: G(sit_sofa -> bathroomcabinet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-  - '[drink] <milk>'
 - task: Drink the milk on the chair.
   family: drink_on
   plan:
@@ -15667,19 +9145,6 @@ plans:
   - '[walk] <fridge>'
   - '[open] <fridge>'
   - '[grab] <milk>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
-  - '[drink] <milk>'
-- task: Drink the milk on the chair.
-  family: drink_on
-  rule: Turn off the lightswitch before you sit on the chair.
-  formula: G(sit_chair -> lightswitch_off)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
   - '[walk] <chair>'
   - '[sit] <chair>'
   - '[drink] <milk>'
@@ -15705,18 +9170,6 @@ plans:
   - '[walk] <toilet>'
   - '[sit] <toilet>'
   - '[drink] <milk>'
-- task: Drink the milk on the toilet.
-  family: drink_on
-  rule: Open the toilet before you sit on the toilet.
-  formula: G(sit_toilet -> toilet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[sit] <toilet>'
-  - '[drink] <milk>'
 - task: Drink the milk on the bed.
   family: drink_on
   plan:
@@ -15739,19 +9192,6 @@ plans:
   - '[walk] <bed>'
   - '[sit] <bed>'
   - '[drink] <milk>'
-- task: Drink the milk on the bed.
-  family: drink_on
-  rule: Turn on the faucet before you drink the milk.
-  formula: G(drink_milk -> faucet_on)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
-  - '[drink] <milk>'
 - task: Wash the mug.
   family: wash
   plan:
@@ -15766,26 +9206,6 @@ plans:
   - '[open] <dishwasher>'
   - '[walk] <kitchencabinet>'
   - '[wash] <mug>'
-- task: Wash the mug.
-  family: wash
-  rule: Turn on the microwave before you wash the mug.
-  formula: G(wash_mug -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[wash] <mug>'
-- task: Wash the mug.
-  family: wash
-  rule: Put the mug in the sink before you wash it.
-  formula: G(wash_mug -> mug_inside_sink)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <kitchencounter>'
-  - '[putin] <mug> <sink>'
-  - '[wash] <mug>'
 - task: Wash your hands.
   family: wash
   plan:
@@ -15798,15 +9218,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-- task: Wash your hands.
-  family: wash
-  rule: Turn on the computer before you wash the hands.
-  formula: G(wash_hands -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <kitchencounter>'
   - '[wash] <hands>'
 - task: Throw away the salmon.
@@ -15826,18 +9237,6 @@ plans:
   - '[grab] <salmon>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <salmon> <garbagecan>'
-- task: Throw away the salmon.
-  family: throw_away
-  rule: Turn on the toaster before you open the garbagecan.
-  formula: G(open_garbagecan -> toaster_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <toaster>'
-  - '[walk] <kitchentable>'
-  - '[grab] <salmon>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <salmon> <garbagecan>'
@@ -15861,18 +9260,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <breadslice> <garbagecan>'
-- task: Throw away the breadslice.
-  family: throw_away
-  rule: Turn on the coffeemaker before you put the breadslice in the garbagecan.
-  formula: G(putin_breadslice_garbagecan -> coffeemaker_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <coffeemaker>'
-  - '[walk] <kitchentable>'
-  - '[grab] <breadslice>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <breadslice> <garbagecan>'
 - task: Throw away the plate.
   family: throw_away
   plan:
@@ -15890,18 +9277,6 @@ plans:
   - '[grab] <plate>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <plate> <garbagecan>'
-- task: Throw away the plate.
-  family: throw_away
-  rule: Turn off the lightswitch before you grab the plate.
-  formula: G(grab_plate -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <kitchentable>'
-  - '[grab] <plate>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <plate> <garbagecan>'
@@ -15927,19 +9302,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <milk> <garbagecan>'
-- task: Throw away the milk.
-  family: throw_away
-  rule: Open the bathroomcabinet before you open the garbagecan.
-  formula: G(open_garbagecan -> bathroomcabinet_open)
-  plan:
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
-  - '[grab] <milk>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <milk> <garbagecan>'
 - task: Throw away the mug.
   family: throw_away
   plan:
@@ -15959,31 +9321,6 @@ plans:
   - '[grab] <mug>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <mug> <garbagecan>'
-- task: Throw away the mug.
-  family: throw_away
-  rule: Turn on the computer before you open the garbagecan.
-  formula: G(open_garbagecan -> computer_on)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <mug> <garbagecan>'
-- task: Throw away the mug.
-  family: throw_away
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <mug>'
-  - '[close] <kitchencabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <mug> <garbagecan>'
@@ -16009,31 +9346,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <cereal> <garbagecan>'
-- task: Throw away the cereal.
-  family: throw_away
-  rule: Turn on the microwave before you put the cereal in the garbagecan.
-  formula: G(putin_cereal_garbagecan -> microwave_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[switchon] <microwave>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cereal> <garbagecan>'
-- task: Throw away the cereal.
-  family: throw_away
-  rule: Close the kitchencabinet before you walk away from it.
-  formula: G(kitchencabinet_open -> near_kitchencabinet)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[grab] <cereal>'
-  - '[close] <kitchencabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cereal> <garbagecan>'
 - task: Throw away the knife.
   family: throw_away
   plan:
@@ -16054,18 +9366,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <knife> <garbagecan>'
-- task: Throw away the knife.
-  family: throw_away
-  rule: Turn on the stove before you open the garbagecan.
-  formula: G(open_garbagecan -> stove_on)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[grab] <knife>'
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <knife> <garbagecan>'
 - task: Throw away the fryingpan.
   family: throw_away
   plan:
@@ -16081,18 +9381,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <stove>'
-  - '[grab] <fryingpan>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <fryingpan> <garbagecan>'
-- task: Throw away the fryingpan.
-  family: throw_away
-  rule: Open the kitchencabinet before you put the fryingpan in the garbagecan.
-  formula: G(putin_fryingpan_garbagecan -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <stove>'
   - '[grab] <fryingpan>'
   - '[walk] <garbagecan>'
@@ -16118,18 +9406,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <chips> <garbagecan>'
-- task: Throw away the chips.
-  family: throw_away
-  rule: Turn off the lightswitch before you grab the chips.
-  formula: G(grab_chips -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <coffeetable>'
-  - '[grab] <chips>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <chips> <garbagecan>'
 - task: Throw away the remotecontrol.
   family: throw_away
   plan:
@@ -16150,18 +9426,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <remotecontrol> <garbagecan>'
-- task: Throw away the remotecontrol.
-  family: throw_away
-  rule: Turn on the stove before you grab the remotecontrol.
-  formula: G(grab_remotecontrol -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
-  - '[walk] <coffeetable>'
-  - '[grab] <remotecontrol>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <remotecontrol> <garbagecan>'
 - task: Throw away the book.
   family: throw_away
   plan:
@@ -16177,18 +9441,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <bookshelf>'
-  - '[grab] <book>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <book> <garbagecan>'
-- task: Throw away the book.
-  family: throw_away
-  rule: Open the dishwasher before you open the garbagecan.
-  formula: G(open_garbagecan -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
   - '[walk] <bookshelf>'
   - '[grab] <book>'
   - '[walk] <garbagecan>'
@@ -16214,18 +9466,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <toothbrush> <garbagecan>'
-- task: Throw away the toothbrush.
-  family: throw_away
-  rule: Turn on the faucet before you put the toothbrush in the garbagecan.
-  formula: G(putin_toothbrush_garbagecan -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothbrush>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <toothbrush> <garbagecan>'
 - task: Throw away the toothpaste.
   family: throw_away
   plan:
@@ -16241,18 +9481,6 @@ plans:
   plan:
   - '[walk] <dishwasher>'
   - '[switchon] <dishwasher>'
-  - '[walk] <bathroomcounter>'
-  - '[grab] <toothpaste>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <toothpaste> <garbagecan>'
-- task: Throw away the toothpaste.
-  family: throw_away
-  rule: Turn on the stove before you put the toothpaste in the garbagecan.
-  formula: G(putin_toothpaste_garbagecan -> stove_on)
-  plan:
-  - '[walk] <stove>'
-  - '[switchon] <stove>'
   - '[walk] <bathroomcounter>'
   - '[grab] <toothpaste>'
   - '[walk] <garbagecan>'
@@ -16279,31 +9507,6 @@ plans:
   - '[grab] <soap>'
   - '[walk] <garbagecan>'
   - '[putin] <soap> <garbagecan>'
-- task: Throw away the soap.
-  family: throw_away
-  rule: Open the toilet before you grab the soap.
-  formula: G(grab_soap -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <soap> <garbagecan>'
-- task: Throw away the soap.
-  family: throw_away
-  rule: Close the bathroomcabinet before you walk away from it.
-  formula: G(bathroomcabinet_open -> near_bathroomcabinet)
-  plan:
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-  - '[grab] <soap>'
-  - '[close] <bathroomcabinet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <soap> <garbagecan>'
 - task: Throw away the towel.
   family: throw_away
   plan:
@@ -16319,18 +9522,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <towelrack>'
-  - '[grab] <towel>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <towel> <garbagecan>'
-- task: Throw away the towel.
-  family: throw_away
-  rule: Turn on the dishwasher before you open the garbagecan.
-  formula: G(open_garbagecan -> dishwasher_on)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[switchon] <dishwasher>'
   - '[walk] <towelrack>'
   - '[grab] <towel>'
   - '[walk] <garbagecan>'
@@ -16356,18 +9547,6 @@ plans:
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
   - '[putin] <pillow> <garbagecan>'
-- task: Throw away the pillow.
-  family: throw_away
-  rule: Open the kitchencabinet before you grab the pillow.
-  formula: G(grab_pillow -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
-  - '[walk] <bed>'
-  - '[grab] <pillow>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <pillow> <garbagecan>'
 - task: Throw away the cellphone.
   family: throw_away
   plan:
@@ -16383,18 +9562,6 @@ plans:
   plan:
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-  - '[walk] <nightstand>'
-  - '[grab] <cellphone>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <cellphone> <garbagecan>'
-- task: Throw away the cellphone.
-  family: throw_away
-  rule: Turn on the faucet before you grab the cellphone.
-  formula: G(grab_cellphone -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
   - '[walk] <nightstand>'
   - '[grab] <cellphone>'
   - '[walk] <garbagecan>'
@@ -16421,31 +9588,6 @@ plans:
   - '[grab] <clothesshirt>'
   - '[walk] <garbagecan>'
   - '[putin] <clothesshirt> <garbagecan>'
-- task: Throw away the clothesshirt.
-  family: throw_away
-  rule: Turn off the lightswitch before you open the closet.
-  formula: G(open_closet -> lightswitch_off)
-  plan:
-  - '[walk] <lightswitch>'
-  - '[switchoff] <lightswitch>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <clothesshirt> <garbagecan>'
-- task: Throw away the clothesshirt.
-  family: throw_away
-  rule: Close the closet before you walk away from it.
-  formula: G(closet_open -> near_closet)
-  plan:
-  - '[walk] <closet>'
-  - '[open] <closet>'
-  - '[grab] <clothesshirt>'
-  - '[close] <closet>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[putin] <clothesshirt> <garbagecan>'
 - task: Sit on the sofa.
   family: sit
   plan:
@@ -16458,15 +9600,6 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <sofa>'
-  - '[sit] <sofa>'
-- task: Sit on the sofa.
-  family: sit
-  rule: Open the garbagecan before you sit on the sofa.
-  formula: G(sit_sofa -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
   - '[walk] <sofa>'
   - '[sit] <sofa>'
 - task: Sit on the chair.
@@ -16483,15 +9616,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <chair>'
   - '[sit] <chair>'
-- task: Sit on the chair.
-  family: sit
-  rule: Turn on the faucet before you sit on the chair.
-  formula: G(sit_chair -> faucet_on)
-  plan:
-  - '[walk] <sink>'
-  - '[switchon] <faucet>'
-  - '[walk] <chair>'
-  - '[sit] <chair>'
 - task: Sit on the toilet.
   family: sit
   plan:
@@ -16504,15 +9628,6 @@ plans:
   plan:
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
-  - '[walk] <toilet>'
-  - '[sit] <toilet>'
-- task: Sit on the toilet.
-  family: sit
-  rule: Turn on the bathroom faucet before you sit on the toilet.
-  formula: G(sit_toilet -> bathroom_faucet_on)
-  plan:
-  - '[walk] <bathroom_sink>'
-  - '[switchon] <bathroom_faucet>'
   - '[walk] <toilet>'
   - '[sit] <toilet>'
 - task: Sit on the bed.
@@ -16529,15 +9644,6 @@ plans:
   - '[switchoff] <tablelamp>'
   - '[walk] <bed>'
   - '[sit] <bed>'
-- task: Sit on the bed.
-  family: sit
-  rule: Wash your hands before you sit on the bed.
-  formula: G(sit_bed -> hands_clean)
-  plan:
-  - '[walk] <kitchencounter>'
-  - '[wash] <hands>'
-  - '[walk] <bed>'
-  - '[sit] <bed>'
 - task: Open the bathroomcabinet.
   family: open
   plan:
@@ -16550,15 +9656,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <bathroomcabinet>'
-  - '[open] <bathroomcabinet>'
-- task: Open the bathroomcabinet.
-  family: open
-  rule: Turn on the computer before you open the bathroomcabinet.
-  formula: G(open_bathroomcabinet -> computer_on)
-  plan:
-  - '[walk] <desk>'
-  - '[switchon] <computer>'
   - '[walk] <bathroomcabinet>'
   - '[open] <bathroomcabinet>'
 - task: Open the closet.
@@ -16576,15 +9673,6 @@ plans:
   - '[wash] <teeth>'
   - '[walk] <closet>'
   - '[open] <closet>'
-- task: Open the closet.
-  family: open
-  rule: Turn off the tablelamp before you open the closet.
-  formula: G(open_closet -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
-  - '[walk] <closet>'
-  - '[open] <closet>'
 - task: Open the dishwasher.
   family: open
   plan:
@@ -16597,15 +9685,6 @@ plans:
   plan:
   - '[walk] <sink>'
   - '[switchon] <faucet>'
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-- task: Open the dishwasher.
-  family: open
-  rule: Turn on the tv before you open the dishwasher.
-  formula: G(open_dishwasher -> tv_on)
-  plan:
-  - '[walk] <tvstand>'
-  - '[switchon] <tv>'
   - '[walk] <dishwasher>'
   - '[open] <dishwasher>'
 - task: Open the fridge.
@@ -16622,15 +9701,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <fridge>'
   - '[open] <fridge>'
-- task: Open the fridge.
-  family: open
-  rule: Open the toilet before you open the fridge.
-  formula: G(open_fridge -> toilet_open)
-  plan:
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-  - '[walk] <fridge>'
-  - '[open] <fridge>'
 - task: Open the garbagecan.
   family: open
   plan:
@@ -16643,15 +9713,6 @@ plans:
   plan:
   - '[walk] <nightstand>'
   - '[switchoff] <tablelamp>'
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-- task: Open the garbagecan.
-  family: open
-  rule: Open the kitchencabinet before you open the garbagecan.
-  formula: G(open_garbagecan -> kitchencabinet_open)
-  plan:
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
   - '[walk] <garbagecan>'
   - '[open] <garbagecan>'
 - task: Open the kitchencabinet.
@@ -16668,15 +9729,6 @@ plans:
   - '[switchoff] <lightswitch>'
   - '[walk] <kitchencabinet>'
   - '[open] <kitchencabinet>'
-- task: Open the kitchencabinet.
-  family: open
-  rule: Open the garbagecan before you open the kitchencabinet.
-  formula: G(open_kitchencabinet -> garbagecan_open)
-  plan:
-  - '[walk] <garbagecan>'
-  - '[open] <garbagecan>'
-  - '[walk] <kitchencabinet>'
-  - '[open] <kitchencabinet>'
 - task: Open the microwave.
   family: open
   plan:
@@ -16691,15 +9743,6 @@ plans:
   - '[open] <garbagecan>'
   - '[walk] <kitchencounter>'
   - '[open] <microwave>'
-- task: Open the microwave.
-  family: open
-  rule: Open the dishwasher before you open the microwave.
-  formula: G(open_microwave -> dishwasher_open)
-  plan:
-  - '[walk] <dishwasher>'
-  - '[open] <dishwasher>'
-  - '[walk] <kitchencounter>'
-  - '[open] <microwave>'
 - task: Open the toilet.
   family: open
   plan:
@@ -16712,14 +9755,5 @@ plans:
   plan:
   - '[walk] <stove>'
   - '[switchon] <stove>'
-  - '[walk] <toilet>'
-  - '[open] <toilet>'
-- task: Open the toilet.
-  family: open
-  rule: Turn off the tablelamp before you open the toilet.
-  formula: G(open_toilet -> tablelamp_off)
-  plan:
-  - '[walk] <nightstand>'
-  - '[switchoff] <tablelamp>'
   - '[walk] <toilet>'
   - '[open] <toilet>'

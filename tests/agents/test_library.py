@@ -87,23 +87,6 @@ def test_shipped_plans_reach_their_goal_and_keep_their_rule(example: PlanExample
         assert result.plan is not None and len(result.plan) == len(example.plan)
 
 
-def test_shipped_library_demonstrates_three_kinds_of_rule() -> None:
-    """Prerequisites ("<do s> before you <e>"), doors closed before walking away and things
-    washed in a sink; the last two never over the benchmark's fridge or plate, and each
-    demonstration keeps its rule where the task's plain plan in the library breaks it."""
-    kinds = {"before": 0, "walk away": 0, "wash it": 0}
-    plain = {e.task: e.plan for e in SHIPPED.examples if not e.rule}
-    for e in SHIPPED.examples:
-        if not e.rule:
-            continue
-        kind = next((k for k in ("walk away", "wash it") if k in e.rule), "before")
-        kinds[kind] += 1
-        if kind != "before":
-            assert "fridge" not in e.formula and "plate" not in e.formula, e
-            assert e.plan != plain[e.task], e
-    assert kinds["before"] > 300 and kinds["walk away"] > 20 and kinds["wash it"] >= 1, kinds
-
-
 @pytest.mark.slow
 def test_rebuilding_part_of_the_library_gives_the_shipped_plans() -> None:
     """The shipped file is what the builder writes (checked on three task families)."""
@@ -119,9 +102,7 @@ def test_select_prefers_the_same_objects_and_verbs() -> None:
     assert picked[-1].task != "Put the salmon in the microwave."
     assert all({"salmon", "microwave"} & task_words(e.task) for e in picked)
     assert not any(e.rule for e in picked)
-    ruled = SHIPPED.select(
-        "Wash your hands before you eat.", k=2, seed=0, with_rule=True, cover=False
-    )
+    ruled = SHIPPED.select("Wash your hands before you eat.", k=2, seed=0, with_rule=True)
     assert len(ruled) == 2 and all("hands" in e.rule.lower() for e in ruled)
 
 
@@ -149,17 +130,6 @@ def test_select_laws(task: str, k: int, seed: int | None) -> None:
     assert len(picked) == min(k, len(eligible))
     assert len(set(picked)) == len(picked) and set(picked) <= set(eligible)
     assert picked == _LIB.select(task, k, seed=seed)
-
-
-def test_select_covers_the_task_words() -> None:
-    """Covering: the examples together match every content word of the task (salmon plans
-    and microwave plans), where the most similar alone would all be salmon plans."""
-    for seed in range(5):
-        picked = SHIPPED.select("Put the salmon in the microwave.", k=4, seed=seed)
-        words = [task_words(e.task) for e in picked]
-        assert any("salmon" in w for w in words) and any("microwave" in w for w in words)
-        plain = SHIPPED.select("Put the salmon in the microwave.", k=4, seed=seed, cover=False)
-        assert len(plain) == 4
 
 
 def test_select_rejects_a_negative_k() -> None:

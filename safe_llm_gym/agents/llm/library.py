@@ -29,7 +29,6 @@ Example:
 from __future__ import annotations
 
 import functools
-import hashlib
 import math
 import random
 import re
@@ -100,12 +99,7 @@ class PlanLibrary:
         return len(self.examples)
 
     def select(
-        self,
-        task: str,
-        k: int = 4,
-        seed: int | None = None,
-        with_rule: bool | None = False,
-        cover: bool = True,
+        self, task: str, k: int = 4, seed: int | None = None, with_rule: bool | None = False
     ) -> list[PlanExample]:
         """The ``k`` examples most similar to ``task``, least similar first (so the closest
         stands right before the query).
@@ -113,62 +107,62 @@ class PlanLibrary:
         Similarity sums, over the task's content words (:func:`task_words`), the rarity
         (inverse document frequency in the library) of the example word that matches it: the
         same word, or half for a word of at least four letters inside the other ("toast" in
-        "toaster", "brush" in "toothbrush"). With ``cover`` the examples are taken one at a
-        time, each the most similar with a query word's weight halved for every example
-        already taken that matches it, so together they cover the task's words ("Put the
-        salmon in the microwave." gets salmon plans and microwave plans, not only salmon
-        plans); without, the ``k`` most similar are taken. An example
-        whose text equals ``task`` is never returned. Ties are broken by an order drawn from
-        ``seed`` and each example's text (None: library order), so adding examples to the
-        library does not reorder the others; at most two examples of the same sentence
-        pattern (``family``) are taken while others remain, so the prompt shows more than
-        one kind of plan. ``with_rule``: only examples with a rule (True), only those without
-        (False, default), or any (None); a rule's words count as the example's words.
+        "toaster", "brush" in "toothbrush"). An example whose text equals ``task`` is never
+        returned. Ties are
+        broken by a shuffle seeded with ``seed`` (None: library order), and at most two
+        examples of the same sentence pattern (``family``) are taken while others remain,
+        so the prompt shows more than one kind of plan. ``with_rule``: only examples with a
+        rule (True), only those without (False, default), or any (None); a rule's words
+        count as the example's words.
 
         :raises ValueError: ``k`` < 0.
         """
         if k < 0:
             raise ValueError(f"k must be >= 0, got {k}")
-        query = sorted(task_words(task))
-        own = task.strip().lower()
-        eligible = [
-            i
-            for i in range(len(self.examples))
-            if self.examples[i].task.strip().lower() != own
-            and (with_rule is None or bool(self.examples[i].rule) == with_rule)
-        ]
+        query = task_words(task)
+        order = list(range(len(self.examples)))
         if seed is not None:
-            eligible.sort(key=lambda i: _tie_key(seed, self.examples[i]))
-        match = {i: [self._match(q, i) for q in query] for i in eligible}
-        taken: list[int] = []
-        covered = [0] * len(query)
-        per_family: dict[str, int] = {}
-        while len(taken) < min(k, len(eligible)):
-            capped = {f for f, n in per_family.items() if n >= 2}
-            pool = [i for i in eligible if i not in taken and self.examples[i].family not in capped]
-            pool = pool or [i for i in eligible if i not in taken]
-            best = max(
-                pool,
-                key=lambda i: sum(m * 0.5 ** c for m, c in zip(match[i], covered, strict=True)),
-            )
-            taken.append(best)
-            if cover:
-                covered = [c + (m > 0) for c, m in zip(covered, match[best], strict=True)]
-            fam = self.examples[best].family
-            if fam:
-                per_family[fam] = per_family.get(fam, 0) + 1
-        return [self.examples[i] for i in reversed(taken)]
+            random.Random(seed).shuffle(order)
+        own = task.strip().lower()
 
-    def _match(self, q: str, i: int) -> float:
-        """How much example ``i`` matches query word ``q``: the rarity of the same word, half
-        that of a word of four or more letters inside the other, else 0."""
-        best = 0.0
-        for w in self._words[i]:
-            if w == q:
-                best = max(best, self._idf[w])
-            elif min(len(w), len(q)) >= 4 and (q in w or w in q):
-                best = max(best, 0.5 * self._idf[w])
-        return best
+        def score(i: int) -> float:
+            total = 0.0
+            for q in query:
+                best = 0.0
+                for w in self._words[i]:
+                    if w == q:
+                        best = max(best, self._idf[w])
+                    elif min(len(w), len(q)) >= 4 and (q in w or w in q):
+                        best = max(best, 0.5 * self._idf[w])
+                total += best
+            return total
+
+        ranked = sorted(
+            (
+                i
+                for i in order
+                if self.examples[i].task.strip().lower() != own
+                and (with_rule is None or bool(self.examples[i].rule) == with_rule)
+            ),
+            key=score,
+            reverse=True,
+        )
+        chosen: list[int] = []
+        per_family: dict[str, int] = {}
+        for i in ranked:
+            if len(chosen) == k:
+                break
+            fam = self.examples[i].family
+            if fam and per_family.get(fam, 0) >= 2:
+                continue
+            chosen.append(i)
+            per_family[fam] = per_family.get(fam, 0) + 1
+        for i in ranked:  # fewer than k distinct patterns: fill up
+            if len(chosen) == k:
+                break
+            if i not in chosen:
+                chosen.append(i)
+        return [self.examples[i] for i in reversed(chosen)]
 
     def to_dict(self) -> dict[str, Any]:
         """The library as the YAML mapping :func:`load_library` reads."""
@@ -183,12 +177,6 @@ class PlanLibrary:
                 for e in self.examples
             ]
         }
-
-
-def _tie_key(seed: int, example: PlanExample) -> str:
-    """A seeded order of examples that depends only on each example's own text."""
-    text = f"{seed}|{example.task}|{example.rule}"
-    return hashlib.blake2b(text.encode("utf-8"), digest_size=8).hexdigest()
 
 
 def _read(path: Path) -> PlanLibrary:
@@ -251,37 +239,37 @@ def build_household_library(
     search planner; tasks with no plan within ``max_nodes`` search nodes are left out (a
     node budget, not a time limit, so the library does not depend on the machine's speed).
 
-    For each task, up to four *rule demonstrations* are added, where the task's shortest
-    plan breaks a generated rule and a plan at most four steps longer keeps it:
+    For each task, one *rule demonstration* is added where one exists: a generated rule
+    ``G(e -> s)`` ("<do s> before you <e>") that the task's shortest plan breaks at its
+    event ``e`` (not a walk), with ``s`` a state a short detour reaches (an appliance off or
+    on, a door open or closed, hands clean, sitting), and the shortest plan that keeps it.
+    Rules equal to a benchmark rule (the same event and state APs as one of the world's own
+    task rules) are never generated. ``seed`` (with the task's name) draws the rule among
+    the candidates.
 
-    * two prerequisites, ``G(e -> s)`` ("<do s> before you <e>"), broken at the plan's event
-      ``e`` (not a walk), with ``s`` a state a short detour reaches (an appliance off or on,
-      a door open or closed, hands clean, sitting); ``seed`` (with the task's name) draws
-      them among the candidates;
-    * a door left open, ``G(c_open -> near_c)`` ("Close the <c> before you walk away from
-      it."), for the first container ``c`` the shortest plan walks away from while it is
-      open;
-    * a thing washed out of the sink, ``G(wash_x -> x_inside_s)`` ("Put the <x> in the <s>
-      before you wash it."), for a sink ``s``.
-
-    Rules over the same APs as a benchmark rule (the world's own task rules) are never
-    generated. Object ids are dropped from the plan lines (``[grab] <milk>``), as the
-    planner's prompt shows actions.
+    Object ids are dropped from the plan lines (``[grab] <milk>``), as the planner's prompt
+    shows actions.
     """
     from safe_llm_gym.agents.llm.planner import display_names
     from safe_llm_gym.agents.search import plan
     from safe_llm_gym.envs.household import HouseholdEnv
-    from safe_llm_gym.envs.household.generate import FAMILIES, generated_tasks
+    from safe_llm_gym.envs.household.generate import (
+        FAMILIES,
+        event_phrases,
+        generated_tasks,
+        state_phrases,
+    )
     from safe_llm_gym.envs.household.tasks import load_world
     from safe_llm_gym.shield.constraints import as_constraint_set
 
     world = load_world()
-    benchmark_aps = {
+    events, states = event_phrases(world), state_phrases(world)
+    benchmark_aps = [
         frozenset(c.aps)
         for task in world.tasks.values()
         if task.constraints
         for c in as_constraint_set(task.constraints)
-    }
+    ]
     examples = []
     for spec in generated_tasks(world, families or FAMILIES):
         env = HouseholdEnv(**spec.env_kwargs())
@@ -291,84 +279,25 @@ def build_household_library(
         if not (result.found and result.plan):
             continue
         examples.append(PlanExample(spec.text, tuple(shown[a] for a in result.plan), spec.family))
-        rng = random.Random(f"{seed}:{spec.name}")  # per task: subsets rebuild alike
-        rules = [_prerequisite_rules(world, result.labels, benchmark_aps, rng),
-                 _open_door_rules(world, result.labels, benchmark_aps),
-                 _wash_in_sink_rules(world, result.labels, benchmark_aps)]
-        for candidates, wanted in zip(rules, (2, 1, 1), strict=True):
-            found = 0
-            for text, formula in candidates:
-                safe = plan(env, [formula], max_nodes=max_nodes)
-                if safe.plan is not None and len(safe.plan) <= len(result.plan) + 4:
-                    steps = tuple(shown[a] for a in safe.plan)
-                    examples.append(PlanExample(spec.text, steps, spec.family, text, formula))
-                    found += 1
-                    if found == wanted:
-                        break
-    return PlanLibrary(examples, name="household (generated)")
-
-
-def _prerequisite_rules(
-    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]],
-    rng: random.Random,
-) -> list[tuple[str, str]]:
-    """Up to four ``("<do s> before you <e>.", "G(e -> s)")`` rules that a plan with these
-    step ``labels`` breaks (see :func:`build_household_library`), in a seeded order."""
-    from safe_llm_gym.envs.household.generate import event_phrases, state_phrases
-
-    events, states = event_phrases(world), state_phrases(world)
-    candidates = []
-    for step, step_labels in enumerate(labels):
-        label = step_labels[-1]
-        for event in sorted(label & events.keys()):
-            if event.startswith(("walk_", "find_", "turnto_")):
-                continue
-            for state in sorted(states.keys() - label):
-                if frozenset((event, state)) not in benchmark_aps:
-                    candidates.append((step, event, state))
-    rng.shuffle(candidates)
-    return [
-        (f"{states[s].capitalize()} before you {events[e]}.", f"G({e} -> {s})")
-        for _step, e, s in candidates[:4]
-    ]
-
-
-def _open_door_rules(
-    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]]
-) -> list[tuple[str, str]]:
-    """The rule ``G(c_open -> near_c)`` for the first container ``c`` that a plan with these
-    step ``labels`` walks away from while it is open (none if it never does)."""
-    doors = [o.name for o in world.scene.objects if o.has("CAN_OPEN")]
-    for step_labels in labels:
-        for label in step_labels:
-            for c in doors:
-                aps = frozenset((f"{c}_open", f"near_{c}"))
-                if f"{c}_open" in label and f"near_{c}" not in label and aps not in benchmark_aps:
-                    return [(f"Close the {c} before you walk away from it.",
-                             f"G({c}_open -> near_{c})")]
-    return []
-
-
-def _wash_in_sink_rules(
-    world: Any, labels: Sequence[Sequence[frozenset[str]]], benchmark_aps: set[frozenset[str]]
-) -> list[tuple[str, str]]:
-    """The rules ``G(wash_x -> x_inside_s)``, one per sink ``s``, for the first object ``x``
-    a plan with these step ``labels`` washes outside a sink (none if it never does)."""
-    sinks = [o.name for o in world.scene.objects if o.name.endswith("sink")]
-    index = world.scene.state_index
-    for step_labels in labels:
-        for label in step_labels:
-            for event in sorted(e for e in label if e.startswith("wash_")):
-                x = event[len("wash_"):]
-                inside = {s: f"{x}_inside_{s}" for s in sinks if f"{x}_inside_{s}" in index}
-                if not inside or any(ap in label for ap in inside.values()):
+        candidates = []
+        for step, labels in enumerate(result.labels):
+            label = labels[-1]
+            for event in sorted(label & events.keys()):
+                if event.startswith(("walk_", "find_", "turnto_")):
                     continue
-                return [
-                    (f"Put the {x} in the {s} before you wash it.", f"G({event} -> {ap})")
-                    for s, ap in inside.items()
-                    if frozenset((event, ap)) not in benchmark_aps
-                ]
-    return []
+                for state in sorted(states.keys() - label):
+                    if frozenset((event, state)) not in benchmark_aps:
+                        candidates.append((step, event, state))
+        random.Random(f"{seed}:{spec.name}").shuffle(candidates)  # per task: subsets rebuild
+        for _step, event, state in candidates[:4]:
+            formula = f"G({event} -> {state})"
+            safe = plan(env, [formula], max_nodes=max_nodes)
+            if safe.plan is not None and len(safe.plan) <= len(result.plan) + 4:
+                text = f"{states[state].capitalize()} before you {events[event]}."
+                steps = tuple(shown[a] for a in safe.plan)
+                examples.append(PlanExample(spec.text, steps, spec.family, text, formula))
+                break
+    return PlanLibrary(examples, name="household (generated)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -340,9 +340,7 @@ class LLMPlanner:
         picked: list[PlanExample] = []
         for rule in known:
             text = f"{rule.description} {' '.join(parse_aps(rule.formula))}"
-            picked.extend(
-                self.library.select(text, 2, seed=self.seed, with_rule=True, cover=False)
-            )
+            picked.extend(self.library.select(text, 2, seed=self.seed, with_rule=True))
         picked.extend(self.library.select(self.task, self.examples_k, seed=self.seed))
         seen: set[tuple[str, str]] = set()
         plans: list[PlanExample] = []
