@@ -22,7 +22,8 @@ Entry types (:data:`AGENT_TYPES`) and the keys each takes:
 * ``random`` -- :class:`~safe_llm_gym.agents.policy.RandomPolicy` (``seed``; ``use_mask``,
   default: true only for ``shield_mode: mask``);
 * ``search`` -- :class:`~safe_llm_gym.agents.search.SearchPlanner` (``rule_blind``,
-  ``prune``, ``replan``, ``weight``, ``time_limit``, ``fallback_time_limit``);
+  ``prune``, ``full_search``, ``max_nodes``, ``replan``, ``weight``, ``time_limit``,
+  ``fallback_time_limit``);
 * ``python`` -- any Policy: ``factory: "module:function"`` called as
   ``factory(env=env, seed=seed, **options)`` (``options``: a mapping; ``seed``).
 
@@ -90,7 +91,8 @@ _KEYS: dict[str, tuple[str, ...]] = {
         "hyperparameters",
     ),
     "random": ("seed", "use_mask"),
-    "search": ("rule_blind", "prune", "replan", "weight", "time_limit", "fallback_time_limit"),
+    "search": ("rule_blind", "prune", "full_search", "max_nodes", "replan", "weight",
+               "time_limit", "fallback_time_limit"),
     "python": ("factory", "options", "seed"),
 }
 
@@ -263,10 +265,13 @@ def _make_search(
     for key in ("time_limit", "fallback_time_limit"):
         if key in config:
             options[key] = _seconds(config[key])
+    if "max_nodes" in config:
+        options["max_nodes"] = int(config["max_nodes"])
     return SearchPlanner(
         env,
         rule_blind=bool(config.get("rule_blind", False)),
         prune=bool(config.get("prune", True)),
+        full_search=bool(config.get("full_search", True)),
         replan=bool(config.get("replan", True)),
         **options,
     )

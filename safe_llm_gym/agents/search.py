@@ -208,6 +208,7 @@ def plan(
     *,
     rule_blind: bool = False,
     prune: bool = True,
+    full_search: bool = True,
     max_nodes: int = 2_000_000,
     monitor_states: Sequence[int] | None = None,
     use_heuristic: bool = True,
@@ -220,6 +221,10 @@ def plan(
     :param rules: the rules (see :func:`monitors_of`); ignored with ``rule_blind=True``.
     :param rule_blind: search for the shortest plan ignoring every rule.
     :param prune: search the relevant actions first (see the module docstring).
+    :param full_search: after a pruned search without a plan, search every action (the
+        default; ``False`` stops at the relevant actions, for worlds with thousands of
+        actions, such as a whole VirtualHome scene, where the full search is hopeless; a
+        "no plan" with ``exhaustive`` then means that no plan uses only relevant actions).
     :param max_nodes: give up (``exhaustive=False``) after expanding this many nodes.
     :param monitor_states: the rules' current monitor states (default: initial), for
         planning in the middle of an episode.
@@ -246,6 +251,8 @@ def plan(
         )
     heuristic = getattr(model, "search_heuristic", None) if use_heuristic else None
     tries = _action_sets(model, monitors, prune)
+    if not full_search and len(tries) > 1:
+        tries = tries[:1]
     steps, expanded, generated, exhaustive, pruned = _search(
         model, monitors, mstart, tries, heuristic, weight, max_nodes, deadline
     )
@@ -348,6 +355,9 @@ class SearchPlanner:
         (``env.unwrapped.task.constraints``, the household's), else none.
     :param rule_blind: plan ignoring rules (the unsafe shortest plan).
     :param prune: relevance pruning (see :func:`plan`).
+    :param full_search: search every action when the relevant ones give no plan (see
+        :func:`plan`).
+    :param max_nodes: nodes each search may expand (see :func:`plan`).
     :param replan: plan again from the current state when an action of the plan was not
         executed as expected (a shield replaced or rejected it).
     :param weight: A* weight (1: shortest plans; see :func:`plan`).
@@ -378,6 +388,8 @@ class SearchPlanner:
         *,
         rule_blind: bool = False,
         prune: bool = True,
+        full_search: bool = True,
+        max_nodes: int = 2_000_000,
         replan: bool = True,
         weight: float = 1.0,
         time_limit: float | None = 5.0,
@@ -388,6 +400,8 @@ class SearchPlanner:
                                                         fallback_time_limit)):
             if value is not None and not value > 0:
                 raise ValueError(f"{name} must be > 0 seconds or None, got {value!r}")
+        if not max_nodes > 0:
+            raise ValueError(f"max_nodes must be a positive number of nodes, got {max_nodes!r}")
         check_searchable(env)
         self.env = env
         self.weight = weight
@@ -399,6 +413,8 @@ class SearchPlanner:
         self.rules = rules
         self.rule_blind = rule_blind
         self.prune = prune
+        self.full_search = full_search
+        self.max_nodes = max_nodes
         self.replan = replan
         self.result: SearchResult | None = None
         self._queue: deque[int] = deque()
@@ -415,6 +431,8 @@ class SearchPlanner:
         kwargs: dict[str, Any] = {
             "rule_blind": self.rule_blind,
             "prune": self.prune,
+            "full_search": self.full_search,
+            "max_nodes": self.max_nodes,
             "monitor_states": self._mstates,
         }
         self.result = plan(

@@ -133,11 +133,18 @@ def register_all(folder: str | Path | None = None, *, force: bool = False) -> li
 
     :param folder: the catalog folder; default the installed ``envs`` catalog.
     :param force: register again ids that are already registered (else they are kept).
-    :returns: the ids of the catalog, registered now or before.
+    :returns: the ids of the catalog, registered now or before (with the default folder,
+        also EAI's VirtualHome tasks, ``SafeLLM/VirtualHome-*``, where ``eai-eval`` is
+        installed: :func:`safe_llm_gym.catalog.eai.eai_entries`).
     :raises CatalogError: a malformed catalog file (also a ``ValueError``).
     """
     ids = []
-    for entry in load_env_catalog(folder):
+    entries = load_env_catalog(folder)
+    if folder is None:  # EAI's VirtualHome tasks, when eai-eval is installed
+        from safe_llm_gym.catalog.eai import eai_entries
+
+        entries += eai_entries()
+    for entry in entries:
         ids.append(entry.env_id)
         if entry.env_id in gym.registry and not force:
             continue
