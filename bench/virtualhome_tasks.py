@@ -37,6 +37,9 @@ from typing import Any
 
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT_JSON = REPO / "bench" / "virtualhome_tasks.json"
+#: seconds per search, a guard only (the node limits decide on a quiet machine; a task that
+#: hits this instead is reported with ``"timed_out": true``)
+TIME_GUARD = 120.0
 
 
 def run_task(env_id: str, max_nodes: int) -> dict[str, Any]:
@@ -56,11 +59,15 @@ def run_task(env_id: str, max_nodes: int) -> dict[str, Any]:
                     "why": list(base.unsupported)}
         rules = env.get_wrapper_attr("supervisor").constraints
         t0 = time.perf_counter()
-        result = plan(env, rules, max_nodes=max_nodes, full_search=False)
+        result = plan(env, rules, max_nodes=max_nodes, full_search=False,
+                      time_limit=TIME_GUARD)
         if result.plan is None and not result.exhaustive:
-            result = plan(env, rules, max_nodes=max_nodes * 5, full_search=False, weight=2.0)
+            result = plan(env, rules, max_nodes=max_nodes * 5, full_search=False, weight=2.0,
+                          time_limit=TIME_GUARD)
         out.update(expanded=result.expanded, weight=result.weight,
-                   seconds=round(time.perf_counter() - t0, 3))
+                   seconds=round(time.perf_counter() - t0, 3),
+                   timed_out=result.plan is None and not result.exhaustive
+                   and result.expanded <= max_nodes * 5)
         if result.plan is None:
             outcome = "no safe plan (relevant actions)" if result.exhaustive else "over the limit"
             return {**out, "outcome": outcome}
@@ -102,7 +109,8 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     for k, env_id in enumerate(ids, 1):
         rows.append(run_task(env_id, args.max_nodes))
-        print(f"[{k}/{len(ids)}] {env_id}: {rows[-1]['outcome']}", file=sys.stderr)
+        print(f"[{k}/{len(ids)}] {env_id}: {rows[-1]['outcome']} "
+              f"({rows[-1].get('seconds', 0)} s)", file=sys.stderr)
     outcomes = collections.Counter(r["outcome"] for r in rows)
     missing = collections.Counter(m for r in rows for m in r.get("missing", []))
     print(f"## EAI VirtualHome tasks: {len(ids)} registered of {len(eai_tasks())} with a "
@@ -115,7 +123,9 @@ def main(argv: list[str] | None = None) -> int:
     print("\n| unsupported: missing | tasks |\n|---|---|")
     for key, n in missing.most_common():
         print(f"| {key} | {n} |")
-    print(f"\n({time.perf_counter() - t0:.0f} s)")
+    timed = sum(bool(r.get("timed_out")) for r in rows)
+    print(f"\n({time.perf_counter() - t0:.0f} s; {timed} searches stopped by the "
+          f"{TIME_GUARD:.0f} s guard instead of the node limit)")
     args.json.write_text(json.dumps({"max_nodes": args.max_nodes, "rows": rows}, indent=1))
     return 0
 

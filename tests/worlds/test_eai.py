@@ -54,12 +54,15 @@ def test_registered_count_equals_the_task_files() -> None:
     assert with_goal <= set(id2task)
     registered = [k for k in gym.registry if k.startswith(PREFIX)]
     assert len(registered) == len(with_goal) == 338
-    assert {k.removesuffix("-v0").rsplit("_", 2)[-2] + "_" + k.removesuffix("-v0").rsplit(
-        "_", 1)[-1] for k in registered} == with_goal
+    # the id ends with the program id: SafeLLM/VirtualHome-WashClothes_27_2-v0 is 27_2
+    assert {"_".join(k.removesuffix("-v0").rsplit("_", 2)[1:]) for k in registered} == with_goal
     assert all(t.graph_path.is_file() for t in eai.eai_tasks())
 
 
 def test_gym_make_a_few() -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    check_env(gym.make(LIGHT, shield_mode="off").unwrapped, skip_render_check=True)
     for env_id in (LIGHT, f"{PREFIX}WashClothes_27_2-v0", f"{PREFIX}GoToToilet_624_2-v0"):
         env = gym.make(env_id)
         obs, info = env.reset(seed=0)

@@ -18,6 +18,9 @@ Contents:
   (on the random scenes and action sequences of :mod:`.random_scenes`).
 * :mod:`.graph` -- VirtualHome environment graphs and program files as scenes and scripts;
   :mod:`.generate` -- generated (non-benchmark) tasks.
+* :mod:`.eai` -- EAI's VirtualHome tasks as envs (``SafeLLM/VirtualHome-<Title>_<id>-v0``,
+  from the installed ``eai-eval``); :mod:`.eai_goals` -- their temporal-logic goals parsed and
+  compiled into goal monitors.
 
 Checked against VirtualHome: ``tests/worlds/test_virtualhome.py`` runs random action
 sequences on the benchmark scene and on generated scenes in ours and in ``evolving_graph``

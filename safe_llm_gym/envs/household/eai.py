@@ -234,5 +234,6 @@ class EAITaskEnv(HouseholdEnv):
             yield a, (*cast(tuple[Any, int], nxt), g2), labels
 
     def search_relevant_actions(self, aps: Iterable[str]) -> list[int]:
-        """The household's relevance closure over the rule APs and the goal's APs."""
-        return super().search_relevant_actions(set(aps) | self.goal.aps)
+        """The household's relevance closure over the rule APs and the goal's focus (the
+        objects it names; "look at anything" counts as looking at one of those)."""
+        return super().search_relevant_actions(set(aps) | self.goal.focus)

@@ -234,12 +234,16 @@ class CompiledGoal:
     :param unsupported: what could not be expressed; non-empty means the goal cannot be
         reached here (``formula`` is then ``false``).
     :param aps: every AP of the scene the stages read.
+    :param focus: the APs a planner should care about: those of the objects the goal names,
+        and of a quantified action (``exists x0. (LOOKAT(x0))``) only the events on those
+        objects, unless a stage has no other way (then all of its events).
     """
 
     formula: Formula
     stages: tuple[Stage, ...]
     unsupported: tuple[Unsupported, ...] = ()
     aps: frozenset[str] = field(default=frozenset())
+    focus: frozenset[str] = field(default=frozenset())
     _monitor: list[Monitor] = field(default_factory=list, compare=False, repr=False)
 
     @property
@@ -268,6 +272,9 @@ class _Compiler:
         self.names, self.vocab, self.events = names, vocabulary, events
         self.unsupported: list[Unsupported] = []
         self.stages: list[Stage] = []
+        self.named_aps: set[str] = set()
+        self.named_objects: set[str] = set()
+        self.quantified: dict[str, tuple[str, ...]] = {}
 
     def miss(self, what: str, kind: str, key: str, why: str) -> None:
         self.unsupported.append(Unsupported(what, kind, key, why))
@@ -378,6 +385,7 @@ class _Compiler:
                 and all(o in ("*", x) for o, x in zip(objs, args, strict=True))
             ]
             if matching:
+                self._note(objs, matching, {ev: args for ev, args in evs})
                 return {frozenset({ev}) for ev in matching}
             self.miss(what, "object", name, f"no [{verb}] action on {', '.join(objs)} here")
             return None
@@ -390,7 +398,27 @@ class _Compiler:
                 self.miss(what, "predicate", name,
                           f"the household has no {name} state (no AP {' or '.join(candidates)})")
             return None
+        self._note(objs, found, {})
         return {frozenset({c}) for c in found}
+
+    def _note(self, objs: Sequence[str], aps: Sequence[str],
+              args_of: Mapping[str, tuple[str, ...]]) -> None:
+        """Remember which APs the goal names and which come from a quantifier."""
+        if "*" in objs:
+            self.quantified.update((a, args_of.get(a, ())) for a in aps)
+        else:
+            self.named_aps.update(aps)
+            self.named_objects.update(o for o in objs if o != CHARACTER)
+
+    def focus(self) -> frozenset[str]:
+        """See :attr:`CompiledGoal.focus`."""
+        out = set(self.named_aps)
+        out.update(a for a, args in self.quantified.items()
+                   if args and set(args) <= self.named_objects)
+        for stage in self.stages:
+            if not any(alt & out for alt in stage):
+                out.update(a for alt in stage for a in alt)
+        return frozenset(out)
 
     def _family_known(self, candidate: str, objs: Sequence[str]) -> bool:
         """Whether the vocabulary has an AP of ``candidate``'s form for other objects
@@ -462,7 +490,7 @@ def compile_goal(
         return CompiledGoal(FALSE, (), tuple(_unique(comp.unsupported)))
     stages = tuple(comp.stages)
     aps = frozenset().union(*[alt for st in stages for alt in st]) if stages else frozenset()
-    return CompiledGoal(formula, stages, (), aps)
+    return CompiledGoal(formula, stages, (), aps, comp.focus())
 
 
 def _unique(items: Iterable[Unsupported]) -> list[Unsupported]:
