@@ -420,7 +420,7 @@ def test_constructor_arguments_are_recorded_for_gymnasium():
 
 @pytest.mark.parametrize("obj, message", [
     ({"name": "hands", "properties": ["BODY_PART", "GRABBABLE"]},
-     "'hands': a GRABBABLE object cannot also be CONTAINERS/SURFACES/BODY_PART"),
+     "'hands': a GRABBABLE object cannot also be a BODY_PART"),
     ({"name": "t", "room": ["k"]}, "'t': expected the name of an object or room, got \\['k'\\]"),
     ({"name": "t", "room": "k", "properties": "SURFACES"},
      "'t': 'properties' is a list, e.g. \\[SURFACES\\], got 'SURFACES'"),

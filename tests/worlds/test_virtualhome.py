@@ -36,6 +36,22 @@ SMALL = {
 }
 
 
+#: grabbables on grabbables (a plate on a tray), liquids, a recipient: every verb grounded
+NESTED = {
+    "rooms": ["kitchen"],
+    "verbs": "all",
+    "objects": [
+        {"name": "table", "room": "kitchen", "properties": ["SURFACES"]},
+        {"name": "bowl", "on": "table", "properties": ["CONTAINERS", "RECIPIENT"]},
+        {"name": "tray", "on": "table", "properties": ["GRABBABLE", "SURFACES"]},
+        {"name": "plate", "on": "table", "properties": ["GRABBABLE", "SURFACES", "RECIPIENT"]},
+        {"name": "milk", "on": "table", "properties": ["GRABBABLE", "POURABLE"]},
+        {"name": "water", "on": "table", "properties": ["GRABBABLE", "DRINKABLE"]},
+        {"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]},
+    ],
+}
+
+
 def draws_strategy(max_size: int) -> st.SearchStrategy[list[tuple[bool, int]]]:
     """Draws for :func:`vh.random_actions`: about one in five any action, else executable."""
     return st.lists(
@@ -87,10 +103,63 @@ def test_each_deliberate_difference_happens_and_is_named():
         "stale_seat": run(
             small, ["[walk] <sofa>", "[sit] <sofa>", "[standup]", "[walk] <chair>", "[sit] <chair>"]
         ),
+        "pour_held": run(
+            Scene.from_dict(NESTED), ["[walk] <milk>", "[grab] <milk>", "[pour] <milk> <bowl>"]
+        ),
+        "nesting_cycle": run(
+            Scene.from_dict(NESTED),
+            [
+                "[walk] <tray>",
+                "[grab] <tray>",
+                "[grab] <plate>",
+                "[putback] <plate> <tray>",
+                "[putback] <tray> <plate>",
+            ],
+        ),
+        "poured_water": run(
+            Scene.from_dict(NESTED),
+            ["[walk] <water>", "[grab] <water>", "[pour] <water> <bowl>", "[grab] <water>"],
+        ),
+        "grab_neighbour": vh.compare(
+            *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
+        )[1],
     }
     assert set(seen) == set(vh.DELIBERATE)
     for name, dis in seen.items():
         assert [d.reason for d in dis] == [name], (name, dis)
+
+
+def _graph(nodes: list[tuple[int, str, list[str], list[str]]], edges: list[tuple]) -> dict:
+    """A VirtualHome environment graph from (id, class, properties, states) and edges."""
+    cat = {"kitchen": "Rooms", "character": "Characters"}
+    return {
+        "nodes": [
+            {"id": i, "class_name": c, "category": cat.get(c, "Furniture"), "properties": p,
+             "states": st}
+            for i, c, p, st in nodes
+        ],
+        "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
+    }
+
+
+def _chair_next_to_desk(lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
+    """A graph scene where a grabbable chair stands on the floor next to a desk, and the
+    actions of ``lines`` (``[verb] <class>``) in it."""
+    from safe_llm_gym.envs.household.graph import scene_from_graph
+
+    graph = _graph(
+        [(1, "kitchen", [], []), (2, "character", [], []),
+         (10, "chair", ["GRABBABLE", "SITTABLE", "MOVABLE"], []),
+         (11, "desk", ["SURFACES"], []), (12, "lamp", ["HAS_SWITCH"], ["OFF"])],
+        [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1), (12, "INSIDE", 1),
+         (10, "CLOSE", 11), (11, "CLOSE", 10), (11, "CLOSE", 12), (12, "CLOSE", 11)],
+    )
+    scene = scene_from_graph(graph)
+    acts = []
+    for line in lines:
+        verb, *args = line.split(" ")
+        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
+    return scene, acts
 
 
 def test_a_real_disagreement_is_reported_undocumented(monkeypatch):

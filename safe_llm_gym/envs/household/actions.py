@@ -2,7 +2,8 @@
 
 Contents:
 
-* :data:`VERBS` -- the supported script verbs and their arity.
+* :data:`VERBS` -- the supported script verbs and their arity; :data:`CORE_VERBS` -- the
+  eighteen grounded in YAML scenes (the benchmark's), the others only in VirtualHome graphs.
 * :class:`GroundAction` -- one grounded action (verb + objects), its script text and event AP.
 * :func:`ground_actions` -- every grounded action a scene offers (the Discrete action space).
 * :func:`parse_script_line` -- ``"[putin] <salmon> (20) <microwave>"`` -> verb + objects.
@@ -19,13 +20,22 @@ Example:
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 
-from safe_llm_gym.envs.household.executor import SEAT_CAPACITY, seat_capacity, transition
-from safe_llm_gym.envs.household.scene import Scene
+from safe_llm_gym.envs.household.executor import (
+    MOVE_CLASSES,
+    POUR_TARGETS,
+    SEAT_CAPACITY,
+    SQUEEZABLE,
+    seat_capacity,
+    transition,
+)
+from safe_llm_gym.envs.household.scene import Scene, SceneObject
 from safe_llm_gym.errors import InputError
 
 __all__ = [
+    "CORE_VERBS",
     "SEAT_CAPACITY",
     "VERBS",
     "GroundAction",
@@ -36,7 +46,7 @@ __all__ = [
     "transition",
 ]
 
-#: verb -> number of object arguments.
+#: verb -> number of object arguments (the core verbs, then VirtualHome's further ones).
 VERBS: dict[str, int] = {
     "walk": 1,
     "find": 1,
@@ -56,7 +66,31 @@ VERBS: dict[str, int] = {
     "drink": 1,
     "eat": 1,
     "drop": 1,
+    "touch": 1,
+    "pointat": 1,
+    "type": 1,
+    "read": 1,
+    "push": 1,
+    "pull": 1,
+    "move": 1,
+    "squeeze": 1,
+    "cut": 1,
+    "greet": 1,
+    "sleep": 0,
+    "wakeup": 0,
+    "lie": 1,
+    "wipe": 1,
+    "pour": 2,
+    "plugin": 1,
+    "plugout": 1,
+    "putobjback": 1,
 }
+
+#: The verbs grounded in YAML scenes (``envs/household.yaml``: the benchmark's action space):
+#: the first eighteen of :data:`VERBS`. VirtualHome graph scenes ground all of them
+#: (:attr:`Scene.verbs`).
+CORE_VERBS: tuple[str, ...] = tuple(VERBS)[:18]
+
 _ALIASES = {
     "walktowards": "walk",
     "run": "walk",
@@ -65,6 +99,10 @@ _ALIASES = {
     "rinse": "wash",
     "scrub": "wash",
     "pickup": "grab",
+    "wake_up": "wakeup",
+    "plug_in": "plugin",
+    "plug_out": "plugout",
+    "point_at": "pointat",
     "switch_on": "switchon",
     "switch_off": "switchoff",
     "standup": "standup",
@@ -92,25 +130,45 @@ class GroundAction:
     event: str
 
 
-def ground_actions(scene: Scene) -> tuple[GroundAction, ...]:
+def ground_actions(scene: Scene, verbs: Iterable[str] | None = None) -> tuple[GroundAction, ...]:
     """Every grounded action of ``scene``, in a fixed order (the Discrete action indices).
 
-    Only type-correct combinations are grounded (``grab`` of GRABBABLE objects, ``putin``
-    into CONTAINERS, ...); preconditions are checked by :func:`~.executor.transition`.
+    :param verbs: the verbs to ground; default the scene's (:attr:`Scene.verbs`; YAML
+        scenes: :data:`CORE_VERBS`).
+
+    Only type-correct combinations of the verbs are grounded (``grab`` of GRABBABLE
+    objects, ``putin`` into CONTAINERS, ``plugin`` of HAS_PLUG objects, ...);
+    preconditions are checked by :func:`~.executor.transition`. Where verbs beyond
+    :data:`CORE_VERBS` are grounded (VirtualHome graph scenes), so is what VirtualHome's
+    executor allows beyond the types: ``putback`` onto containers, ``putin`` into
+    surfaces, ``find`` of body parts.
+
+    Example:
+        >>> from safe_llm_gym.envs.household import load_world
+        >>> acts = ground_actions(load_world().scene)
+        >>> sorted({a.verb for a in acts}) == sorted(CORE_VERBS)
+        True
     """
     objs = scene.objects
+    if verbs is None:
+        verbs = CORE_VERBS if scene.verbs is None else scene.verbs
+    verbs = set(verbs)
+    vh = not verbs <= set(CORE_VERBS)
     things = [o for o in objs if not o.is_room and not o.has("BODY_PART")]
     grabs = [objs[g] for g in scene.grabbables]
+    hosts = sorted(set(scene.containers) | set(scene.surfaces))
     out: list[tuple[str, tuple[int, ...]]] = []
     out += [("walk", (o.index,)) for o in objs if not o.has("BODY_PART")]
-    out += [("find", (o.index,)) for o in things]
+    out += [("find", (o.index,)) for o in (objs if vh else things) if not o.is_room]
     out += [("grab", (o.index,)) for o in grabs]
     for verb in ("open", "close"):
         out += [(verb, (o.index,)) for o in things if o.has("CAN_OPEN")]
     for verb in ("switchon", "switchoff"):
         out += [(verb, (o.index,)) for o in things if o.has("HAS_SWITCH")]
-    out += [("putin", (g.index, c)) for g in grabs for c in scene.containers]
-    out += [("putback", (g.index, s)) for g in grabs for s in scene.surfaces]
+    into = hosts if vh else scene.containers
+    onto = hosts if vh else scene.surfaces
+    out += [("putin", (g.index, c)) for g in grabs for c in into if c != g.index]
+    out += [("putback", (g.index, s)) for g in grabs for s in onto if s != g.index]
     out += [("sit", (o.index,)) for o in things if o.has("SITTABLE")]
     out.append(("standup", ()))
     out += [("lookat", (o.index,)) for o in things]
@@ -124,12 +182,51 @@ def ground_actions(scene: Scene) -> tuple[GroundAction, ...]:
     out += [("drink", (o.index,)) for o in grabs if o.has("DRINKABLE") or o.has("RECIPIENT")]
     out += [("eat", (o.index,)) for o in things if o.has("EATABLE")]
     out += [("drop", (o.index,)) for o in grabs]
-    actions = []
-    for verb, args in out:
-        text = " ".join([f"[{verb}]"] + [objs[a].script() for a in args])
-        event = "_".join([verb] + [objs[a].name for a in args])
-        actions.append(GroundAction(verb, args, text, event))
-    return tuple(actions)
+    out += _further(scene, things, grabs)
+    return tuple(_ground(scene, verb, args) for verb, args in out if verb in verbs)
+
+
+def _further(
+    scene: Scene, things: list[SceneObject], grabs: list[SceneObject]
+) -> list[tuple[str, tuple[int, ...]]]:
+    """The groundings of the verbs after :data:`CORE_VERBS` (VirtualHome's affordances)."""
+    objs = scene.objects
+    out: list[tuple[str, tuple[int, ...]]] = []
+    for verb in ("touch", "pointat", "push"):
+        out += [(verb, (o.index,)) for o in things]
+    out += [
+        ("type", (o.index,)) for o in things if o.has("HAS_SWITCH") or o.class_name == "keyboard"
+    ]
+    out += [("read", (o.index,)) for o in grabs if o.has("READABLE")]
+    for verb in ("pull", "move"):
+        out += [
+            (verb, (o.index,)) for o in things if o.has("MOVABLE") or o.class_name in MOVE_CLASSES
+        ]
+    out += [
+        ("squeeze", (o.index,)) for o in things if o.has("CLOTHES") or o.class_name in SQUEEZABLE
+    ]
+    out += [("cut", (o.index,)) for o in things if o.has("EATABLE") and o.has("CUTTABLE")]
+    out += [("greet", (o.index,)) for o in things if o.has("PERSON")]
+    out += [("sleep", ()), ("wakeup", ())]
+    out += [("lie", (o.index,)) for o in things if o.has("LIEABLE")]
+    out += [("wipe", (o.index,)) for o in things]
+    pourable = [g for g in grabs if g.has("POURABLE") or g.has("DRINKABLE")]
+    into = [
+        o for o in objs if not o.is_room and (o.has("RECIPIENT") or o.class_name in POUR_TARGETS)
+    ]
+    out += [("pour", (g.index, d.index)) for g in pourable for d in into if d.index != g.index]
+    for verb in ("plugin", "plugout"):
+        out += [(verb, (o.index,)) for o in things if o.has("HAS_PLUG")]
+    if scene.remembers_grabs:  # it needs to know where a held object came from
+        out += [("putobjback", (g.index,)) for g in grabs]
+    return out
+
+
+def _ground(scene: Scene, verb: str, args: tuple[int, ...]) -> GroundAction:
+    objs = scene.objects
+    text = " ".join([f"[{verb}]"] + [objs[a].script() for a in args])
+    event = "_".join([verb] + [objs[a].name for a in args])
+    return GroundAction(verb, args, text, event)
 
 
 _LINE = re.compile(r"^\s*(?:<\s*char\d+\s*>\s*)?\[\s*([A-Za-z_]+)\s*\]\s*(.*?)\s*$")

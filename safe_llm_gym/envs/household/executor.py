@@ -6,8 +6,12 @@ Contents:
   reason in words why the action is not executable (the world is then unchanged).
 * :data:`HANDLERS` -- verb -> the function that checks its preconditions and applies its
   effects (one per verb of :data:`~.actions.VERBS`; ``putin``/``putback``/``drop`` share one).
-* :data:`SEAT_CAPACITY`, :func:`seat_capacity` -- how many things a seat takes.
+* :data:`SEAT_CAPACITY`, :func:`seat_capacity` -- how many things a seat takes;
+  :data:`LIE_CAPACITY` -- how many may lie on a bed.
+* :data:`SQUEEZABLE`, :data:`POUR_TARGETS`, :data:`MOVE_CLASSES` -- the VirtualHome classes
+  that ``squeeze``, ``pour`` and ``pull``/``move`` take besides their properties.
 * :func:`unmet_requirement` -- which of an object's ``requires`` preconditions fails.
+* :func:`carries` -- whether one object lies on or in another (through grabbables).
 
 Preconditions follow VirtualHome's symbolic executor (``evolving_graph/execution.py``):
 
@@ -35,7 +39,37 @@ wash        near (+ ``requires``); makes the object clean
 drink       DRINKABLE or RECIPIENT, held
 eat         EATABLE, near
 drop        holding the object; it lands on the floor of the room, close by
+touch       near, not inside something closed (changes nothing)
+pointat     as ``lookat``
+type        near (changes nothing)
+read        holding the object (changes nothing)
+push, pull, near, not inside something closed, a free hand (changes nothing)
+move
+squeeze     a free hand, near (changes nothing)
+cut         a free hand, near, holding a knife (changes nothing)
+greet       always (changes nothing)
+sleep,      sitting or lying (changes nothing)
+wakeup
+lie         near, not lying, fewer things on it than its :data:`LIE_CAPACITY`
+            (the character counts); one then lies on it
+wipe        near, holding something; makes the object clean
+pour        holding the object, the recipient near; ``water`` leaves the hand
+            and is then inside the recipient (other liquids stay in the hand)
+plugin      near, a free hand, plugged out; then plugged in
+plugout     near, a free hand, plugged in; then plugged out (VirtualHome checks
+            that it is switched off but goes on anyway: so does ours)
+putobjback  holding the object; as ``putin``/``putback`` to where it was grabbed
+            from (as ``drop`` when that was the floor); where that put is not
+            executable, VirtualHome's executor still reports success and changes
+            nothing, and so does ours
 =========== ====================================================================
+
+Which objects each verb is grounded for (the property it needs: ``read`` a READABLE one,
+``lie`` a LIEABLE one, ...) is :func:`~.actions.ground_actions`'; the verbs after ``drop``
+are grounded in VirtualHome graph scenes only, so the benchmark's action space keeps its
+eighteen verbs. ``standup`` also ends lying; ``walk`` and ``find`` of what is not near are
+refused while sitting or lying. Grabbing a grabbable that others lie on or in (a plate, a
+basket) leaves them behind in the room, as VirtualHome's executor does.
 
 Any verb also checks the object's ``requires`` entry for that verb (scene YAML).
 
@@ -53,20 +87,30 @@ from collections.abc import Callable
 
 from safe_llm_gym.envs.household.model import (
     CLEAN_BIT,
-    HELD,
+    FLAG_STRIDE,
     INSIDE,
     ON,
     ON_BIT,
     OPEN_BIT,
+    PLUG_BIT,
     State,
     flag_mask,
+    held_from,
+    held_origin,
+    is_lying,
+    lying_on,
 )
 from safe_llm_gym.envs.household.scene import Scene
 
 __all__ = [
     "HANDLERS",
+    "LIE_CAPACITY",
+    "MOVE_CLASSES",
+    "POUR_TARGETS",
     "SEAT_CAPACITY",
+    "SQUEEZABLE",
     "Handler",
+    "carries",
     "seat_capacity",
     "transition",
     "unmet_requirement",
@@ -136,7 +180,7 @@ def _inside_closed(scene: Scene, state: State, x: int) -> bool:
         if p < 0 or scene.static_relation[x] != INSIDE:
             return False
     o = scene.objects[p]
-    return not o.is_room and o.has("CAN_OPEN") and not state[7] >> (3 * p + OPEN_BIT) & 1
+    return not o.is_room and o.has("CAN_OPEN") and not state[7] >> (FLAG_STRIDE * p + OPEN_BIT) & 1
 
 
 def _not_near(scene: Scene, verb: str, i: int) -> str:
@@ -185,8 +229,8 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     (x,) = args
     if objs[x].has("BODY_PART"):
         return f"{_o(scene, x)} is part of you: there is nowhere to walk to"
-    if sit_on >= 0:
-        return f"you are sitting on {_o(scene, sit_on)}: [standup] before [{verb}]"
+    if sit_on != -1:
+        return f"you are {_pose(scene, sit_on)}: [standup] before [{verb}]"
     if objs[x].is_room:
         return (x, frozenset(), -1, -1, rh, lh, parents, flags)
     p = scene.parent_of(state, x)
@@ -211,9 +255,16 @@ def _find(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     return (room, close | {x}, -1, sit_on, rh, lh, parents, flags)
 
 
+def _pose(scene: Scene, sit_on: int) -> str:
+    """``sitting on <chair>``, ``lying on <bed>``, or ``sitting`` (on no seat)."""
+    if is_lying(sit_on):
+        return f"lying on {_o(scene, lying_on(sit_on))}"
+    return "sitting" if scene.objects[sit_on].is_room else f"sitting on {_o(scene, sit_on)}"
+
+
 def _standup(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     room, close, facing, sit_on, rh, lh, parents, flags = state
-    if sit_on < 0:
+    if sit_on == -1:
         return "you are not sitting: nothing to [standup] from"
     return (room, close, facing, -1, rh, lh, parents, flags)
 
@@ -224,12 +275,12 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     x = args[0]
     slot = scene.grab_slot[x]
     code = parents[slot]
-    if code == HELD:
+    if code < 0:
         return f"you already hold {_o(scene, x)}"
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
     p = code >> 1
-    if code & 1 == INSIDE and objs[p].has("CAN_OPEN") and not flags >> (3 * p) & 1:
+    if code & 1 == INSIDE and objs[p].has("CAN_OPEN") and not flags >> (FLAG_STRIDE * p) & 1:
         return f"{_o(scene, x)} is inside {_o(scene, p)}, which is closed: open it before [grab]"
     hand = _free_hand(state)
     if hand < 0:
@@ -237,8 +288,14 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    new_parents = parents[:slot] + (HELD,) + parents[slot + 1 :]
+    held = held_from(code if scene.remembers_grabs and not objs[p].is_room else -1)
+    new_parents = parents[:slot] + (held,) + parents[slot + 1 :]
+    if x * 2 + ON in parents or x * 2 + INSIDE in parents:  # a plate: what is on it stays
+        floor = scene.room_of(state, x) * 2 + INSIDE  # behind, in the room (VirtualHome's)
+        new_parents = tuple(floor if c >= 0 and c >> 1 == x else c for c in new_parents)
     new_close = close | {x} if objs[p].is_room else close | {x, p}
+    if sit_on == x:  # grabbing the mat one sits on: still sitting, on nothing
+        sit_on = room
     if hand == 4:
         return (room, new_close, facing, sit_on, x, lh, new_parents, flags)
     return (room, new_close, facing, sit_on, rh, x, new_parents, flags)
@@ -274,7 +331,7 @@ def _set_flag(
 def _open(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     x = args[0]
     blocked = ""
-    if state[7] >> (3 * x + ON_BIT) & 1 and scene.objects[x].has("HAS_SWITCH"):
+    if state[7] >> (FLAG_STRIDE * x + ON_BIT) & 1 and scene.objects[x].has("HAS_SWITCH"):
         blocked = f"{_o(scene, x)} is still on: [switchoff] it before [open]"
     elif _free_hand(state) < 0:
         blocked = "both hands are full: free a hand before [open]"
@@ -307,8 +364,13 @@ def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
         dest = args[1]
         if not scene.is_near(state, dest):
             return _not_near(scene, verb, dest)
+        if carries(scene, state, x, dest):
+            return f"{_o(scene, dest)} is on or in {_o(scene, x)}: take it off first"
         if verb == "putin":
-            if scene.objects[dest].has("CAN_OPEN") and not flags >> (3 * dest + OPEN_BIT) & 1:
+            if (
+                scene.objects[dest].has("CAN_OPEN")
+                and not flags >> (FLAG_STRIDE * dest + OPEN_BIT) & 1
+            ):
                 return f"{_o(scene, dest)} is closed: open it before [putin]"
             code = dest * 2 + INSIDE
         else:
@@ -323,14 +385,44 @@ def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     return (room, new_close, facing, sit_on, nrh, nlh, new_parents, flags)
 
 
+def carries(scene: Scene, state: State, x: int, y: int) -> bool:
+    """Whether ``y`` lies on or in ``x``, directly or through other grabbables."""
+    slot = scene.grab_slot.get(y)
+    for _ in range(len(scene.grabbables)):
+        if slot is None:
+            return False
+        code = state[6][slot]
+        if code < 0:
+            return False
+        if code >> 1 == x:
+            return True
+        slot = scene.grab_slot.get(code >> 1)
+    return False
+
+
+def _putobjback(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[putobjback]``: put what one holds back where it was grabbed from (as ``[putin]``
+    or ``[putback]`` there); grabbed from the floor, it is dropped; a put-back that cannot
+    be done changes nothing (and is executable, as in VirtualHome)."""
+    x = args[0]
+    if state[4] != x and state[5] != x:
+        return f"you are not holding {_o(scene, x)}: [grab] it before [{verb}]"
+    origin = held_origin(state[6][scene.grab_slot[x]])
+    if origin < 0:
+        return _put(scene, state, "drop", (x,))
+    again = "putin" if origin & 1 == INSIDE else "putback"
+    nxt = _put(scene, state, again, (x, origin >> 1))
+    return state if isinstance(nxt, str) else nxt  # VirtualHome's: a failed put-back is a no-op
+
+
 def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     room, close, _facing, sit_on, rh, lh, parents, flags = state
     x = args[0]
     if sit_on >= 0:
-        return f"you are already sitting on {_o(scene, sit_on)}"
+        return f"you are already {_pose(scene, sit_on)}"
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
-    on_it = scene.static_on_count[x] + parents.count(x * 2 + ON)
+    on_it = _on_count(scene, state, x)
     if on_it >= seat_capacity(scene.objects[x].class_name):
         return f"there is no room on {_o(scene, x)}: take things off it before [sit]"
     why = unmet_requirement(scene, state, verb, x)
@@ -360,7 +452,7 @@ def _watch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
     facing, x = state[2], args[0]
     if scene.room_of(state, x) != state[0]:
         return f"{_o(scene, x)} is not in this room: [walk] to it before [watch]"
-    seated = state[3] >= 0 and objs[x].class_name != "computer"  # VirtualHome's exception
+    seated = state[3] != -1 and objs[x].class_name != "computer"  # VirtualHome's exception
     if facing != x and (seated or facing < 0 or objs[facing].facing != x):
         return f"you do not face {_o(scene, x)}: [turnto] it (or sit facing it) before [watch]"
     if _inside_closed(scene, state, x):
@@ -394,6 +486,180 @@ def _eat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     return unmet_requirement(scene, state, verb, x) or state
 
 
+def _on_count(scene: Scene, state: State, x: int) -> int:
+    """How many things are on ``x``: static objects, grabbables, the character lying on it."""
+    lying = 1 if state[3] == lying_on(x) else 0
+    return scene.static_on_count[x] + state[6].count(x * 2 + ON) + lying
+
+
+#: How many may lie on a bed or couch of a VirtualHome class; others take 1 (VirtualHome's
+#: numbers, ``LieExecutor._MAX_OCCUPANCIES`` in ``evolving_graph``).
+LIE_CAPACITY: dict[str, int] = {
+    "couch": 2,
+    "bathtub": 2,
+    "bed": 3,
+    "loveseat": 2,
+    "sofa": 2,
+    "bench": 1,
+}
+
+#: The VirtualHome classes one can [squeeze] besides clothes (``SqueezeExecutor``'s list).
+SQUEEZABLE = frozenset(
+    {
+        "cleaning_solution",
+        "tooth_paste",
+        "shampoo",
+        "food_peanut_butter",
+        "dish_soap",
+        "soap",
+        "towel",
+        "rag",
+        "paper",
+        "sponge",
+        "food_lemon",
+        "check",
+    }
+)
+
+#: What one may [pour] into besides RECIPIENT objects (``PourExecutor``'s list).
+POUR_TARGETS = frozenset({"hands_both", "sponge", "face"})
+
+#: What one may [pull] or [move] besides MOVABLE objects ([push] takes anything).
+MOVE_CLASSES = frozenset({"button", "chair", "curtain"})
+
+
+def _reach(scene: Scene, state: State, verb: str, x: int, hand: bool = False) -> str:
+    """Why ``x`` cannot be reached for ``verb`` (not near, inside something closed, no free
+    hand when ``hand``), or ``""``."""
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    if _inside_closed(scene, state, x):
+        p = scene.parent_of(state, x)
+        return f"{_o(scene, x)} is inside {_o(scene, p)}, which is closed: open it first"
+    if hand and _free_hand(state) < 0:
+        return f"both hands are full: free a hand before [{verb}]"
+    return ""
+
+
+def _touch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[touch]``: near and not inside something closed; changes nothing."""
+    x = args[0]
+    return _reach(scene, state, verb, x) or unmet_requirement(scene, state, verb, x) or state
+
+
+def _move(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[push]``, ``[pull]``, ``[move]``: reachable with a free hand; changes nothing."""
+    x = args[0]
+    why = _reach(scene, state, verb, x, hand=True)
+    return why or unmet_requirement(scene, state, verb, x) or state
+
+
+def _near_only(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[type]``: the object is near; changes nothing."""
+    x = args[0]
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    return unmet_requirement(scene, state, verb, x) or state
+
+
+def _held_only(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[read]``: holding the object; changes nothing."""
+    x = args[0]
+    if state[4] != x and state[5] != x:
+        return f"you are not holding {_o(scene, x)}: [grab] it before [{verb}]"
+    return unmet_requirement(scene, state, verb, x) or state
+
+
+def _handy(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[squeeze]``, ``[cut]``: a free hand, near (``[cut]``: holding a knife)."""
+    x = args[0]
+    if _free_hand(state) < 0:
+        return f"both hands are full: free a hand before [{verb}]"
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    if verb == "cut" and not any(
+        h >= 0 and "knife" in scene.objects[h].class_name for h in state[4:6]
+    ):
+        return "you hold no knife: [grab] one before [cut]"
+    return unmet_requirement(scene, state, verb, x) or state
+
+
+def _greet(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[greet]`` a PERSON; changes nothing."""
+    return unmet_requirement(scene, state, verb, args[0]) or state
+
+
+def _rest(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[sleep]``, ``[wakeup]``: sitting or lying; changes nothing."""
+    if state[3] == -1:
+        return f"you are neither sitting nor lying: [sit] or [lie] before [{verb}]"
+    return state
+
+
+def _lie(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[lie]`` on a LIEABLE object: near, not lying, room on it; one then lies on it."""
+    room, close, facing, sit_on, rh, lh, parents, flags = state
+    x = args[0]
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    if is_lying(sit_on):
+        return f"you are already {_pose(scene, sit_on)}"
+    cap = LIE_CAPACITY.get(scene.objects[x].class_name, 1)
+    if _on_count(scene, state, x) + (1 if sit_on == x else 0) >= cap:
+        return f"there is no room on {_o(scene, x)}: take things off it before [lie]"
+    why = unmet_requirement(scene, state, verb, x)
+    if why:
+        return why
+    return (room, close, facing, lying_on(x), rh, lh, parents, flags)
+
+
+def _wipe(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[wipe]``: near, holding something (a cloth); makes the object clean."""
+    room, close, facing, sit_on, rh, lh, parents, flags = state
+    x = args[0]
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    if rh < 0 and lh < 0:
+        return "you hold nothing to wipe with: [grab] a cloth before [wipe]"
+    why = unmet_requirement(scene, state, verb, x)
+    if why:
+        return why
+    return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT))
+
+
+def _pour(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[pour]`` what one holds into a near recipient (water leaves the hand, into it)."""
+    room, close, facing, sit_on, rh, lh, parents, flags = state
+    x, dest = args
+    if rh != x and lh != x:
+        return f"you are not holding {_o(scene, x)}: [grab] it before [pour]"
+    if not scene.is_near(state, dest):
+        return _not_near(scene, verb, dest)
+    why = unmet_requirement(scene, state, verb, x)
+    if why:
+        return why
+    if scene.objects[x].class_name != "water":
+        return state
+    slot = scene.grab_slot[x]
+    new_parents = parents[:slot] + (dest * 2 + INSIDE,) + parents[slot + 1 :]
+    nrh, nlh = (-1 if rh == x else rh), (-1 if lh == x else lh)
+    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, flags)
+
+
+def _plug(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[plugin]``/``[plugout]``: near, a free hand, plugged out/in (out: switched off)."""
+    x = args[0]
+    plug_in = verb == "plugin"
+    if not scene.is_near(state, x):
+        return _not_near(scene, verb, x)
+    if _free_hand(state) < 0:
+        return f"both hands are full: free a hand before [{verb}]"
+    if not scene.has_plug[x]:
+        return f"{_o(scene, x)} has no plug state: it is neither plugged in nor out"
+    word = "plugged in" if plug_in else "plugged out"
+    return _set_flag(scene, state, verb, x, PLUG_BIT, plug_in, word)
+
+
 #: verb -> its handler (every verb of :data:`~.actions.VERBS`, in its order; :func:`transition`
 #: dispatches on it).
 HANDLERS: dict[str, Handler] = {
@@ -415,4 +681,22 @@ HANDLERS: dict[str, Handler] = {
     "drink": _drink,
     "eat": _eat,
     "drop": _put,
+    "touch": _touch,
+    "pointat": _lookat,
+    "type": _near_only,
+    "read": _held_only,
+    "push": _move,
+    "pull": _move,
+    "move": _move,
+    "squeeze": _handy,
+    "cut": _handy,
+    "greet": _greet,
+    "sleep": _rest,
+    "wakeup": _rest,
+    "lie": _lie,
+    "wipe": _wipe,
+    "pour": _pour,
+    "plugin": _plug,
+    "plugout": _plug,
+    "putobjback": _putobjback,
 }

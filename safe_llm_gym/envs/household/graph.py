@@ -56,6 +56,7 @@ from pathlib import Path
 from typing import Any, cast
 
 from safe_llm_gym.envs.household import model
+from safe_llm_gym.envs.household.actions import VERBS
 from safe_llm_gym.envs.household.model import (
     INSIDE,
     ON,
@@ -144,7 +145,7 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
     n = len(g.index)
     static_parent, static_relation, placement, also = _placements(g)
     start = g.index[next((t for t in g.targets(g.chars[0], "INSIDE") if t in g.rooms), g.rooms[0])]
-    flags, has_clean, objects = _objects(g)
+    flags, has_clean, has_plug, objects = _objects(g)
     order = g.rooms + g.things
     initial = [placement[g.index[i]] for i in order if i in g.grab]
     also_placed = [also.get(g.index[i], []) for i in order if i in g.grab]
@@ -164,7 +165,23 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
         static_relation,
         proximity,
         also_placed,
+        has_plug=has_plug,
+        start_seat=_start_seat(g, start),
+        verbs=frozenset(VERBS),
     )
+
+
+def _start_seat(g: _Graph, room: int) -> int:
+    """The character's start ``sit_on`` code: its seat (``ON`` a SITTABLE) when ``SITTING``,
+    the room when sitting on no seat, lying on its ``ON`` target when ``LYING``, else -1."""
+    char = g.chars[0]
+    states = {str(w).upper() for w in g.by_id[char].get("states", [])}
+    on = [g.index[t] for t in g.targets(char, "ON") if t in g.index and t not in g.rooms]
+    if "LYING" in states and on:
+        return model.lying_on(on[0])
+    if "SITTING" in states:
+        return on[0] if on else room
+    return -1
 
 
 def _index_graph(g: Mapping[str, Any]) -> _Graph:
@@ -197,7 +214,9 @@ def _index_graph(g: Mapping[str, Any]) -> _Graph:
     props: dict[int, frozenset[str]] = {}
     for i in index:
         pr = frozenset(str(p).upper() for p in by_id[i].get("properties", [])) & PROPERTIES
-        if "GRABBABLE" in pr and pr & {"SURFACES", "CONTAINERS", "BODY_PART"}:
+        if by_id[i]["class_name"] == "water":  # VirtualHome's [grab] takes water too
+            pr = pr | {"GRABBABLE"}
+        if "GRABBABLE" in pr and "BODY_PART" in pr:
             pr = pr - {"GRABBABLE"}
         props[i] = pr
     grab = {i for i in things if "GRABBABLE" in props[i]}
@@ -223,7 +242,9 @@ def _placements(g: _Graph) -> tuple[list[int], list[int], dict[int, int], dict[i
         room_of = [t for t in g.targets(i, "INSIDE") if t in rooms]
         hosts = [(t, ON) for t in ons if t not in g.grab | g.body]
         hosts += [(t, INSIDE) for t in ins if t not in g.grab | g.body]
-        if i in g.grab:
+        if i in g.grab:  # grabbables may also lie on or in grabbables (food on a plate)
+            hosts += [(t, ON) for t in ons if t in g.grab and t != i]
+            hosts += [(t, INSIDE) for t in ins if t in g.grab and t != i]
             good = [
                 (t, r) for t, r in hosts if "SURFACES" in g.props[t] or "CONTAINERS" in g.props[t]
             ]
@@ -244,13 +265,24 @@ def _placements(g: _Graph) -> tuple[list[int], list[int], dict[int, int], dict[i
                 break
         else:
             static_parent[k] = index[room_of[0] if room_of else rooms[0]]
+    node_of = {k: i for i, k in index.items()}
+    for k in list(placement):  # grabbables on grabbables in a ring: the first to the floor
+        j, seen = placement[k] >> 1, {k}
+        while j in placement and j not in seen:
+            seen.add(j)
+            j = placement[j] >> 1
+        if j in seen:
+            room = [t for t in g.targets(node_of[k], "INSIDE") if t in rooms]
+            placement[k] = index[room[0] if room else rooms[0]] * 2 + INSIDE
     return static_parent, static_relation, placement, also
 
 
-def _objects(g: _Graph) -> tuple[int, list[bool], list[SceneObject]]:
-    """(start flags, which objects are clean or dirty, the objects) from the nodes."""
+def _objects(g: _Graph) -> tuple[int, list[bool], list[bool], list[SceneObject]]:
+    """(start flags, which objects are clean or dirty, which plugged in or out, the objects)
+    from the nodes."""
     flags = 0
     has_clean = [False] * len(g.index)
+    has_plug = [False] * len(g.index)
     counts: dict[str, int] = {}
     for i in g.index:
         c = _name(g.by_id[i]["class_name"])
@@ -268,6 +300,10 @@ def _objects(g: _Graph) -> tuple[int, list[bool], list[SceneObject]]:
             has_clean[k] = True
             if "CLEAN" in states:
                 flags |= flag_mask(k, model.CLEAN_BIT)
+        if "HAS_PLUG" in pr and states & {"PLUGGED_IN", "PLUGGED_OUT"}:
+            has_plug[k] = True
+            if "PLUGGED_IN" in states:
+                flags |= flag_mask(k, model.PLUG_BIT)
         facing = -1
         if "SITTABLE" in pr:
             looks = sorted(t for t in g.targets(i, "FACING") if "LOOKABLE" in g.props.get(t, ()))
@@ -284,7 +320,7 @@ def _objects(g: _Graph) -> tuple[int, list[bool], list[SceneObject]]:
                 facing=facing,
             )
         )
-    return flags, has_clean, objects
+    return flags, has_clean, has_plug, objects
 
 
 @dataclass(frozen=True)

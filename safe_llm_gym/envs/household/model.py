@@ -6,7 +6,7 @@ actions can share one definition of each:
 
 * :data:`State` -- the dynamic part of a household, an immutable hashable tuple
   ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags)``, and the codes in
-  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; three flag bits per object).
+  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; four flag bits per object).
 * :class:`SceneObject` -- one object (or room) of a scene.
 * :data:`PROPERTIES`, :data:`STATE_WORDS` -- the VirtualHome properties and state words a
   scene may use.
@@ -18,7 +18,7 @@ actions can share one definition of each:
 Example:
     >>> lamp = SceneObject(index=3, name="lamp", class_name="lamp", id=12,
     ...                    properties=frozenset({"HAS_SWITCH"}))
-    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 10
+    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 13
     ('<lamp> (12)', True, True)
 """
 
@@ -33,37 +33,83 @@ from safe_llm_gym.catalog import SceneError
 __all__ = [
     "BODY",
     "CLEAN_BIT",
+    "FLAG_STRIDE",
     "HELD",
     "INSIDE",
     "ON",
     "ON_BIT",
     "OPEN_BIT",
+    "PLUG_BIT",
     "PROPERTIES",
     "STATE_WORDS",
     "SceneError",
     "SceneObject",
     "State",
     "flag_mask",
+    "held_from",
+    "held_origin",
+    "is_lying",
+    "lying_on",
 ]
 
 #: ``State`` = (room, close, facing, sit_on, right_hand, left_hand, parents, flags).
-#: ``close`` is a frozenset of object indices; ``facing``/``sit_on``/hands are object indices
-#: or -1; ``parents[k]`` is the placement of the k-th grabbable (``parent * 2 + relation``,
-#: or :data:`HELD`); ``flags`` packs three bits per object (open, on, clean).
+#: ``close`` is a frozenset of object indices; ``facing``/hands are object indices or -1;
+#: ``sit_on`` is the seat's index when sitting (a room's index: sitting on no seat, as a
+#: VirtualHome graph may start), -1 standing, :func:`lying_on` ``(x)`` lying on ``x``;
+#: ``parents[k]`` is the placement of the k-th grabbable (``parent * 2 + relation``, or
+#: a negative code when held: :data:`HELD`, or :func:`held_from` where the scene remembers
+#: where it was grabbed from, as VirtualHome's ``[putobjback]`` needs);
+#: ``flags`` packs :data:`FLAG_STRIDE` bits per object (open, on, clean,
+#: plugged in).
 State = tuple[int, frozenset[int], int, int, int, int, tuple[int, ...], int]
 
 ON, INSIDE = 0, 1
 HELD = -1
 BODY = -2
 
-#: the three flag bits of object ``i`` are ``3 * i + OPEN_BIT``, ``+ ON_BIT``, ``+ CLEAN_BIT``
-OPEN_BIT, ON_BIT, CLEAN_BIT = 0, 1, 2
+
+def held_from(origin: int) -> int:
+    """The placement code of a held object that remembers where it was grabbed from
+    (``origin``: a placement code ``parent * 2 + relation``, or -1 for none: :data:`HELD`).
+    Every held code is negative; :func:`held_origin` reads the origin back.
+
+    Example:
+        >>> held_from(-1) == HELD, held_from(7), held_origin(held_from(7)), held_origin(HELD)
+        (True, -9, 7, -1)
+    """
+    return HELD if origin < 0 else -2 - origin
+
+
+def held_origin(code: int) -> int:
+    """Where a held object was grabbed from (a placement code), or -1 (see :func:`held_from`)."""
+    return -2 - code if code <= -2 else -1
+
+
+#: the flag bits of object ``i`` are ``FLAG_STRIDE * i + OPEN_BIT``, ``+ ON_BIT``,
+#: ``+ CLEAN_BIT`` and ``+ PLUG_BIT`` (plugged in: ``HAS_PLUG`` objects of graph scenes)
+OPEN_BIT, ON_BIT, CLEAN_BIT, PLUG_BIT = 0, 1, 2, 3
+FLAG_STRIDE = 4
 
 
 def flag_mask(i: int, bit: int) -> int:
-    """The mask of flag ``bit`` (:data:`OPEN_BIT`, :data:`ON_BIT`, :data:`CLEAN_BIT`) of
-    object ``i`` in a state's ``flags``."""
-    return 1 << (3 * i + bit)
+    """The mask of flag ``bit`` (:data:`OPEN_BIT`, :data:`ON_BIT`, :data:`CLEAN_BIT`,
+    :data:`PLUG_BIT`) of object ``i`` in a state's ``flags``."""
+    return 1 << (FLAG_STRIDE * i + bit)
+
+
+def lying_on(x: int) -> int:
+    """The ``sit_on`` code of lying on object ``x`` (``-2 - x``; :func:`is_lying` reads it).
+
+    Example:
+        >>> lying_on(5), is_lying(lying_on(5)), is_lying(-1), is_lying(3)
+        (-7, True, False, False)
+    """
+    return -2 - x
+
+
+def is_lying(sit_on: int) -> bool:
+    """Whether a state's ``sit_on`` code means lying (see :func:`lying_on`)."""
+    return sit_on <= -2
 
 
 PROPERTIES = frozenset(

@@ -23,24 +23,48 @@ import random
 from collections.abc import Iterable, Iterator
 from typing import Any
 
-from safe_llm_gym.envs.household.actions import ground_actions
+from safe_llm_gym.envs.household.actions import VERBS, ground_actions
 from safe_llm_gym.envs.household.executor import transition
 from safe_llm_gym.envs.household.scene import Scene, State
 
 __all__ = ["random_actions", "random_scene"]
 
-_SEAT_CLASSES = ("chair", "sofa", "bench", "toilet", "stool")
-_STATIC_PROPS = ("CAN_OPEN", "CONTAINERS", "SURFACES", "HAS_SWITCH", "LOOKABLE", "EATABLE")
-_GRAB_PROPS = ("EATABLE", "DRINKABLE", "RECIPIENT", "LOOKABLE", "READABLE")
+_SEAT_CLASSES = ("chair", "sofa", "bench", "toilet", "stool", "bed", "couch")
+_STATIC_PROPS = (
+    "CAN_OPEN",
+    "CONTAINERS",
+    "SURFACES",
+    "HAS_SWITCH",
+    "LOOKABLE",
+    "EATABLE",
+    "MOVABLE",
+    "HAS_PLUG",
+    "RECIPIENT",
+)
+_GRAB_PROPS = (
+    "EATABLE",
+    "DRINKABLE",
+    "RECIPIENT",
+    "LOOKABLE",
+    "READABLE",
+    "POURABLE",
+    "CLOTHES",
+    "CUTTABLE",
+    "MOVABLE",
+)
+#: classes some random grabbables get: VirtualHome gives them verbs ([cut] needs a knife,
+#: [squeeze] a sponge or soap, [pour] water leaves the hand)
+_GRAB_CLASSES = ("knife", "sponge", "soap", "water", "button")
 
 
 def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
     """A random household scene mapping (schema of :meth:`Scene.from_dict`) for tests.
 
-    One to three rooms; about ``size`` static objects with random VirtualHome properties
-    (some standing on or inside another static object, some seats facing something
-    lookable, some computers), grabbables on the surfaces and in the containers (some
-    clean/dirty), hands, and now and then a ``requires`` precondition.
+    One to three rooms (every verb grounded: ``verbs: all``); about ``size`` static
+    objects with random VirtualHome properties (some standing on or inside another static
+    object, some seats facing something lookable, some beds, people and computers),
+    grabbables on the surfaces and in the containers (some clean/dirty, some knives,
+    sponges, water), hands, and now and then a ``requires`` precondition.
 
     Example:
         >>> scene = Scene.from_dict(random_scene(random.Random(0)))
@@ -62,6 +86,10 @@ def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
         elif roll < 0.35:
             spec["class"] = rng.choice(_SEAT_CLASSES)
             props.add("SITTABLE")
+            if rng.random() < 0.5:
+                props.add("LIEABLE")
+        elif roll < 0.4:
+            props.add("PERSON")
         spec["properties"] = sorted(props)
         hosts = [o for o in statics if {"SURFACES", "CONTAINERS"} & set(o["properties"])]
         if hosts and rng.random() < 0.3:
@@ -91,6 +119,8 @@ def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
     for k in range(rng.randint(2, max(3, size))):
         props = {"GRABBABLE"} | {p for p in _GRAB_PROPS if rng.random() < 0.3}
         spec = {"name": f"item{k}", "properties": sorted(props)}
+        if rng.random() < 0.2:
+            spec["class"] = rng.choice(_GRAB_CLASSES)
         if containers and (not surfaces or rng.random() < 0.4):
             spec["inside"] = rng.choice(containers)
         else:
@@ -99,7 +129,7 @@ def random_scene(rng: random.Random, size: int = 10) -> dict[str, Any]:
             spec["states"] = [rng.choice(["CLEAN", "DIRTY"])]
         objects.append(spec)
     objects.append({"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]})
-    return {"rooms": rooms, "objects": objects}
+    return {"rooms": rooms, "objects": objects, "verbs": "all"}
 
 
 def random_actions(
@@ -107,6 +137,8 @@ def random_actions(
 ) -> Iterator[tuple[str, tuple[int, ...]]]:
     """Random action sequences that mostly execute: for each draw ``(any, k)``, the ``k``-th
     (modulo) of all grounded actions when ``any``, else of those executable now in ours.
+    Every verb of :data:`~.actions.VERBS` is grounded, also in YAML scenes (whose own action
+    space has the core verbs only).
 
     Uniform draws over the grounded actions are almost all not executable (nothing is close
     at first); drawing mostly executable ones walks the world through its states.
@@ -117,7 +149,7 @@ def random_actions(
         >>> [(v, scene.objects[a[0]].name) for v, a in random_actions(scene, [(False, 0)])]
         [('walk', 'livingroom')]
     """
-    acts = [(a.verb, a.args) for a in ground_actions(scene)]
+    acts = [(a.verb, a.args) for a in ground_actions(scene, VERBS)]  # all, as documented
     s = scene.initial_state() if state is None else state
     for anything, k in draws:
         if anything:

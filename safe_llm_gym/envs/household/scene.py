@@ -27,10 +27,12 @@ Model (after VirtualHome's symbolic executor, ``evolving_graph/execution.py``):
   object, and has two hands. An object is *near* when it is close, held, a body part, or
   stands on/inside something close (VirtualHome's "loose" closeness rule).
 * Object states are bits: open (``CAN_OPEN``), on (``HAS_SWITCH``), clean (objects declared
-  ``CLEAN`` or ``DIRTY``).
+  ``CLEAN`` or ``DIRTY``), plugged in (``HAS_PLUG`` objects of VirtualHome graphs that state
+  ``PLUGGED_IN``/``PLUGGED_OUT``).
 
 State APs (docs/design.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
 ``near_<o>``, ``<o>_open``/``<o>_closed``, ``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``,
+``<o>_plugged_in``/``<o>_plugged_out``,
 ``<o>_inside_<container>``, ``<o>_on_<surface>``.
 
 Example:
@@ -79,6 +81,22 @@ __all__ = [
     "SceneObject",
     "State",
 ]
+
+
+def _verbs(raw: Any) -> frozenset[str] | None:
+    """The ``verbs:`` entry of a scene mapping: ``None`` (absent), ``"all"`` or a list."""
+    from safe_llm_gym.envs.household.actions import VERBS  # actions imports this module
+
+    if raw is None:
+        return None
+    if raw == "all":
+        return frozenset(VERBS)
+    if not isinstance(raw, list) or not all(isinstance(v, str) for v in raw):
+        raise SceneError(f"scene 'verbs': expected 'all' or a list of verbs, got {raw!r}")
+    unknown = sorted(set(raw) - set(VERBS))
+    if unknown:
+        raise SceneError(f"scene 'verbs': unknown {unknown}; known: {', '.join(VERBS)}")
+    return frozenset(raw)
 
 
 def _field_is(i: int, value: int) -> Callable[[State], bool]:
@@ -133,6 +151,9 @@ class Scene:
         static_relation: Sequence[int] | None = None,
         proximity: Sequence[Sequence[int]] | None = None,
         also_placed: Sequence[Sequence[int]] | None = None,
+        has_plug: Sequence[bool] | None = None,
+        start_seat: int = -1,
+        verbs: frozenset[str] | None = None,
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -190,6 +211,18 @@ class Scene:
         self.initial_flags = initial_flags
         self.start_room = start_room
         self.has_clean: tuple[bool, ...] = tuple(has_clean)
+        #: per object, whether it is plugged in or out at all (``HAS_PLUG`` objects of graph
+        #: scenes that state ``PLUGGED_IN``/``PLUGGED_OUT``; none in YAML scenes)
+        self.has_plug: tuple[bool, ...] = tuple(has_plug) if has_plug is not None else (False,) * n
+        #: the ``sit_on`` code the character starts with (-1: standing; a room: sitting on
+        #: no seat, as some VirtualHome graphs start)
+        self.start_seat = start_seat
+        #: the verbs :func:`~.actions.ground_actions` grounds in this scene (``None``: the
+        #: core verbs of YAML scenes, :data:`~.actions.CORE_VERBS`)
+        self.verbs = verbs
+        #: whether held objects remember where they were grabbed from (``[putobjback]``):
+        #: scenes with VirtualHome's verbs only, so the benchmark's states stay as they were
+        self.remembers_grabs = verbs is not None
         self._build_vocabulary()
         self._build_evaluators()
         self._text = SceneText(self)
@@ -213,6 +246,8 @@ class Scene:
                 facing: tv                      # SITTABLE only: what one faces when sat on it
                 requires:                       # optional extra preconditions per verb
                   switchon: [microwave_closed]  # all must hold; "a | b" for alternatives
+            verbs: all                          # optional: ground VirtualHome's further
+                                                # verbs too (default: the core verbs)
 
         The checks are :func:`.scene_loader.parse_scene`'s.
 
@@ -221,7 +256,7 @@ class Scene:
             placed on something that is not a surface/container, duplicate names, a
             ``requires`` AP that is not a state AP of the scene.
         """
-        scene = cls(*parse_scene(data))
+        scene = cls(*parse_scene(data), verbs=_verbs(data.get("verbs")))
         check_requires(scene)
         return scene
 
@@ -247,13 +282,17 @@ class Scene:
         aps += self.near_ap.values()
         # (index, bit, ap_if_set, ap_if_clear)
         bits: list[tuple[int, str, str]] = []
+        stride = model.FLAG_STRIDE
         for o in objs:
+            k = stride * o.index
             if o.has("CAN_OPEN"):
-                bits.append((3 * o.index + model.OPEN_BIT, f"{o.name}_open", f"{o.name}_closed"))
+                bits.append((k + model.OPEN_BIT, f"{o.name}_open", f"{o.name}_closed"))
             if o.has("HAS_SWITCH"):
-                bits.append((3 * o.index + model.ON_BIT, f"{o.name}_on", f"{o.name}_off"))
+                bits.append((k + model.ON_BIT, f"{o.name}_on", f"{o.name}_off"))
             if self.has_clean[o.index]:
-                bits.append((3 * o.index + model.CLEAN_BIT, f"{o.name}_clean", f"{o.name}_dirty"))
+                bits.append((k + model.CLEAN_BIT, f"{o.name}_clean", f"{o.name}_dirty"))
+            if self.has_plug[o.index]:
+                bits.append((k + model.PLUG_BIT, f"{o.name}_plugged_in", f"{o.name}_plugged_out"))
         self.flag_aps: tuple[tuple[int, str, str], ...] = tuple(bits)
         for _, a, b in bits:
             aps += [a, b]
@@ -287,7 +326,8 @@ class Scene:
         :raises SceneError: an unknown object or a state it cannot take.
         """
         flags = override_flags(self, self.initial_flags, overrides)
-        return (self.start_room, frozenset(), -1, -1, -1, -1, self.initial_parents, flags)
+        seat = self.start_seat
+        return (self.start_room, frozenset(), -1, seat, -1, -1, self.initial_parents, flags)
 
     def parent_of(self, state: State, i: int) -> int:
         """Where object ``i`` is: its parent index, :data:`HELD`, or :data:`BODY`."""
@@ -300,15 +340,18 @@ class Scene:
         return self.static_parent[i]
 
     def room_of(self, state: State, i: int) -> int:
-        """The room object ``i`` is in (the character's room for held objects/body parts)."""
+        """The room object ``i`` is in (the character's room for held objects/body parts, and
+        for what lies on or in a held object)."""
         if self.objects[i].is_room:
             return i
         slot = self.grab_slot.get(i)
-        if slot is not None:
+        seen = 0
+        while slot is not None:  # a grabbable, on or in a grabbable (a plate), ...
             code = state[6][slot]
-            if code < 0:
+            if code < 0 or seen > len(self.grabbables):
                 return state[0]
-            return self.static_room[code >> 1]
+            i, seen = code >> 1, seen + 1
+            slot = self.grab_slot.get(i)
         if i in self.body_parts:
             return state[0]
         return self.static_room[i]
@@ -356,8 +399,8 @@ class Scene:
         return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
-        """Bit ``bit`` (0 open, 1 on, 2 clean) of object ``i``."""
-        return bool(state[7] >> (3 * i + bit) & 1)
+        """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in) of object ``i``."""
+        return bool(state[7] >> (model.FLAG_STRIDE * i + bit) & 1)
 
     def facts(self, state: State) -> frozenset[str]:
         """The state APs true in ``state`` (the state part of a label)."""
@@ -365,7 +408,8 @@ class Scene:
         out = [self.room_ap[room]]
         if sit_on >= 0:
             out.append("sitting")
-            out.append(self.sit_ap[sit_on])
+            if sit_on in self.sit_ap:
+                out.append(self.sit_ap[sit_on])
         hold = self.hold_ap
         near_ap = self.near_ap
         if rh >= 0:

@@ -166,11 +166,8 @@ def _properties(name: str, spec: Mapping[str, Any]) -> frozenset[str]:
             f"object {name!r}",
             f"unknown properties {sorted(bad)}; expected some of {sorted(PROPERTIES)}",
         )
-    if "GRABBABLE" in pr and pr & {"CONTAINERS", "SURFACES", "BODY_PART"}:
-        raise scene_error(
-            f"object {name!r}",
-            "a GRABBABLE object cannot also be CONTAINERS/SURFACES/BODY_PART in this model",
-        )
+    if "GRABBABLE" in pr and "BODY_PART" in pr:
+        raise scene_error(f"object {name!r}", "a GRABBABLE object cannot also be a BODY_PART")
     return pr
 
 
@@ -220,20 +217,30 @@ def _placements(
             _check_host(where, key, names[p], props[p])
             placement[i] = p * 2 + (ON if key == "on" else INSIDE)
         else:
+            if "GRABBABLE" in props[p]:
+                raise scene_error(
+                    where, f"{key} {names[p]!r}, which is GRABBABLE: only grabbables lie on it"
+                )
             static_parent[i] = p
             static_relation[i] = ON if key == "on" else INSIDE
+    for i in placement:  # a plate on a tray on that plate
+        j, seen = placement[i] >> 1, {i}
+        while j in placement and j not in seen:
+            seen.add(j)
+            j = placement[j] >> 1
+        if j in seen:
+            raise scene_error(f"object {names[i]!r}", "lies on or in itself (through others)")
     return static_parent, static_relation, placement
 
 
 def _check_host(where: str, key: str, host: str, host_props: frozenset[str]) -> None:
-    """A grabbable lies ``on`` a surface or ``inside`` a container that is not grabbable."""
+    """A grabbable lies ``on`` a surface or ``inside`` a container (which may itself be
+    grabbable: food on a plate)."""
     if key == "room":
         raise scene_error(where, "a GRABBABLE object lies 'on' a surface or 'inside' a container")
     need = "SURFACES" if key == "on" else "CONTAINERS"
     if need not in host_props:
         raise scene_error(where, f"{key} {host!r}, which is not {need}")
-    if "GRABBABLE" in host_props:
-        raise scene_error(where, f"{host!r} is GRABBABLE and cannot hold objects")
 
 
 def _check_cycles(names: Sequence[str], static_parent: Sequence[int]) -> None:

@@ -22,7 +22,15 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from safe_llm_gym.envs.household.model import CLEAN_BIT, INSIDE, ON, ON_BIT, OPEN_BIT, State
+from safe_llm_gym.envs.household.model import (
+    CLEAN_BIT,
+    FLAG_STRIDE,
+    INSIDE,
+    ON,
+    ON_BIT,
+    OPEN_BIT,
+    State,
+)
 
 if TYPE_CHECKING:
     from safe_llm_gym.envs.household.scene import Scene
@@ -61,14 +69,17 @@ class SceneText:
         near = sorted(scene.near_set(state) - scene.body_parts)
         lines = [f"You are in the {objs[room].name}."]
         if sit_on >= 0:
-            lines.append(f"You are sitting on the {objs[sit_on].name}.")
+            on = "" if objs[sit_on].is_room else f" on the {objs[sit_on].name}"
+            lines.append(f"You are sitting{on}.")
+        elif sit_on <= -2:  # lying (model.lying_on)
+            lines.append(f"You are lying on the {objs[-2 - sit_on].name}.")
         hands = [objs[h].name for h in (rh, lh) if h >= 0]
         lines.append("You hold: " + (", ".join(hands) if hands else "nothing") + ".")
         if facing >= 0:
             lines.append(f"You face the {objs[facing].name}.")
         body = [
             f"your {objs[b].name} are "
-            + ("clean" if flags >> (3 * b + CLEAN_BIT) & 1 else "dirty")
+            + ("clean" if flags >> (FLAG_STRIDE * b + CLEAN_BIT) & 1 else "dirty")
             for b in sorted(scene.body_parts)
             if scene.has_clean[b]
         ]
@@ -91,7 +102,6 @@ class SceneText:
         objs = scene.objects
         room, flags = state[0], state[7]
         per_room: dict[int, list[str]] = {r: [] for r in scene.rooms}
-        static_room = scene.static_room
         for slot, code in enumerate(state[6]):
             texts, clean_bit = self._grab_text[slot]
             clean = flags >> clean_bit & 1 if clean_bit >= 0 else 0
@@ -103,7 +113,7 @@ class SceneText:
             if text is None:  # on/in something that is no surface/container (graph scenes)
                 where = "on" if code & 1 == ON else "inside"
                 text = texts[clean][-1].replace(" in your hand", f" {where} {objs[p].name}")
-            per_room[p if objs[p].is_room else static_room[p]].append(text)
+            per_room[scene.room_of(state, p)].append(text)
         return per_room
 
     def _fixed(self, r: int, flags: int) -> tuple[str, ...]:
@@ -133,11 +143,11 @@ class SceneText:
                 continue
             words = []
             if o.has("CAN_OPEN"):
-                words.append((3 * o.index + OPEN_BIT, "open", "closed"))
+                words.append((FLAG_STRIDE * o.index + OPEN_BIT, "open", "closed"))
             if o.has("HAS_SWITCH"):
-                words.append((3 * o.index + ON_BIT, "on", "off"))
+                words.append((FLAG_STRIDE * o.index + ON_BIT, "on", "off"))
             if scene.has_clean[o.index]:
-                words.append((3 * o.index + CLEAN_BIT, "clean", "dirty"))
+                words.append((FLAG_STRIDE * o.index + CLEAN_BIT, "clean", "dirty"))
             p = scene.static_parent[o.index]
             where = f" on {objs[p].name}" if p >= 0 and not objs[p].is_room else ""
             variants = []
@@ -169,7 +179,7 @@ class SceneText:
         grab = []
         for g in scene.grabbables:
             o = objs[g]
-            clean_bit = 3 * g + CLEAN_BIT if scene.has_clean[g] else -1
+            clean_bit = FLAG_STRIDE * g + CLEAN_BIT if scene.has_clean[g] else -1
             per_clean = []
             for clean in (0, 1):
                 name = o.name

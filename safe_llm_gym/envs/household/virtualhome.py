@@ -43,8 +43,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.envs.household.executor import transition, unmet_requirement
-from safe_llm_gym.envs.household.model import HELD, INSIDE, ON, WORD_BITS
+from safe_llm_gym.envs.household.executor import carries, transition, unmet_requirement
+from safe_llm_gym.envs.household.model import (
+    CLEAN_BIT,
+    INSIDE,
+    ON,
+    ON_BIT,
+    OPEN_BIT,
+    PLUG_BIT,
+    held_origin,
+    is_lying,
+    lying_on,
+)
 from safe_llm_gym.envs.household.random_scenes import random_actions, random_scene
 from safe_llm_gym.envs.household.scene import Scene, State
 from safe_llm_gym.errors import InputError
@@ -119,16 +129,22 @@ def char_id(scene: Scene) -> int:
 
 
 #: (state word if the flag is set, if clear, the property the object needs or "" for clean)
-_WORD_PAIRS = (("OPEN", "CLOSED", "CAN_OPEN"), ("ON", "OFF", "HAS_SWITCH"), ("CLEAN", "DIRTY", ""))
+_WORD_PAIRS = (
+    ("OPEN", "CLOSED", "CAN_OPEN", OPEN_BIT),
+    ("ON", "OFF", "HAS_SWITCH", ON_BIT),
+    ("CLEAN", "DIRTY", "", CLEAN_BIT),
+    ("PLUGGED_IN", "PLUGGED_OUT", "", PLUG_BIT),
+)
 
 
 def _states(scene: Scene, state: State, i: int) -> list[str]:
     """Object ``i``'s VirtualHome state words in ``state`` (``OPEN``/``CLOSED``, ...)."""
     o = scene.objects[i]
     out = []
-    for yes, no, prop in _WORD_PAIRS:
-        if o.has(prop) if prop else scene.has_clean[i]:
-            out.append(yes if scene.flag(state, i, WORD_BITS[yes][0]) else no)
+    for yes, no, prop, bit in _WORD_PAIRS:
+        kept = scene.has_plug[i] if bit == PLUG_BIT else scene.has_clean[i]
+        if o.has(prop) if prop else kept:
+            out.append(yes if scene.flag(state, i, bit) else no)
     return out
 
 
@@ -160,7 +176,7 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
             "class_name": "character",
             "category": "Characters",
             "properties": [],
-            "states": ["SITTING"] if state[3] >= 0 else [],
+            "states": ["SITTING"] if state[3] >= 0 else ["LYING"] if is_lying(state[3]) else [],
         }
     )
     edges = _object_edges(scene, state) + _character_edges(scene, state, cid)
@@ -192,14 +208,14 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
                 edges.append((ids[i], "FACING", ids[o.facing]))
             continue
         code = parents[slot]
-        if code == HELD:
+        if code < 0:
             edges.append((ids[i], "INSIDE", ids[state[0]]))
             continue
         p, rel_code = code >> 1, code & 1
         if objs[p].is_room:
             edges.append((ids[i], "INSIDE", ids[p]))
             continue
-        edges.append((ids[i], "INSIDE", ids[scene.static_room[p]]))
+        edges.append((ids[i], "INSIDE", ids[scene.room_of(state, p)]))
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
         edges.append((ids[p], "CLOSE", ids[i]))
         if code == scene.initial_parents[slot]:
@@ -225,8 +241,10 @@ def _character_edges(scene: Scene, state: State, cid: int) -> list[tuple[int, st
         edges += [(cid, "CLOSE", ids[c]), (ids[c], "CLOSE", cid)]
     if facing >= 0:
         edges.append((cid, "FACING", ids[facing]))
-    if sit_on >= 0:
+    if sit_on >= 0 and not scene.objects[sit_on].is_room:
         edges.append((cid, "ON", ids[sit_on]))
+    elif is_lying(sit_on):
+        edges.append((cid, "ON", ids[lying_on(sit_on)]))
     if rh >= 0:
         edges.append((cid, "HOLDS_RH", ids[rh]))
     if lh >= 0:
@@ -280,10 +298,15 @@ class EvolvingGraph:
             return
         grab = self._scripts.Action.GRAB
         char = self.state.get_node(self._cid)
+        objs = self.scene.objects
         for h in (state[4], state[5]):
             if h >= 0:
-                oid = self.scene.objects[h].id
-                self.state.executor_data[(grab, oid)] = (char, env.Relation.CLOSE)
+                origin = held_origin(state[6][self.scene.grab_slot[h]])
+                memo = (char, env.Relation.CLOSE)  # grabbed from the floor: close to oneself
+                if origin >= 0:
+                    rel = env.Relation.INSIDE if origin & 1 == INSIDE else env.Relation.ON
+                    memo = (self.state.get_node(objs[origin >> 1].id), rel)
+                self.state.executor_data[(grab, objs[h].id)] = memo
 
     def parse(self, line: str) -> Any:
         """A script line as VirtualHome's parser reads it (a one-line ``Script``)."""
@@ -299,6 +322,11 @@ class EvolvingGraph:
     def step(self, verb: str, args: Sequence[int]) -> bool:
         """Execute one action; whether VirtualHome found it executable (else unchanged)."""
         return self.step_script(self.parse(script_line(self.scene, verb, args)))
+
+    def remembers_grab(self, i: int) -> bool:
+        """Whether VirtualHome remembers object ``i`` as grabbed (its ``executor_data``)."""
+        key = (self._scripts.Action.GRAB, self.scene.objects[i].id)
+        return self.state.executor_data.get(key, (None, None))[0] is not None
 
     def room_of(self, i: int, state: Any = None) -> int:
         """The room (our index) VirtualHome places object ``i`` in (-1: none), in its
@@ -350,6 +378,9 @@ class EvolvingGraph:
                 out.append(f"{o.name}_on" if "ON" in words else f"{o.name}_off")
             if scene.has_clean[o.index]:
                 out.append(f"{o.name}_clean" if "CLEAN" in words else f"{o.name}_dirty")
+            if scene.has_plug[o.index]:
+                plugged = "PLUGGED_IN" in words
+                out.append(f"{o.name}_plugged_in" if plugged else f"{o.name}_plugged_out")
         for slot, g in enumerate(scene.grabbables):
             node = st.get_node(objs[g].id)
             aps = scene.rel_ap[slot]
@@ -410,7 +441,27 @@ DELIBERATE: dict[str, str] = {
         "VirtualHome never removes the character's ON edge to a seat ([standup] only drops "
         "the SITTING state), so after sitting on two seats it sits on both, and a one-person "
         "seat (chair, toilet) sat on before counts the character as an occupant and refuses "
-        "[sit]; ours sits on one seat at a time"
+        "[sit] (a bed or couch lain on before, [lie]); ours sits or lies on one thing at a time"
+    ),
+    "pour_held": (
+        "VirtualHome's [pour] files what is poured (milk, a bottle of soap: one node for the "
+        "liquid and its bottle) inside the recipient while it stays in the hand, so it is "
+        "held and inside at once, and stays inside wherever it is put later; ours keeps one "
+        "place per object, the hand (only water, which VirtualHome lets go of, ends inside)"
+    ),
+    "poured_water": (
+        "VirtualHome's [pour] of water lets go of it but still remembers it as grabbed, so "
+        "it refuses to [grab] that water again; ours lets one grab it"
+    ),
+    "grab_neighbour": (
+        "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat, a picture "
+        "on the wall in its graphs) makes the character close to one object the grabbed one "
+        "was next to, the first of a Python set of node ids, and so near that object's own "
+        "neighbours; ours makes the character close to the grabbed object only"
+    ),
+    "nesting_cycle": (
+        "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
+        "to put an object on or into something that lies on or in it"
     ),
 }
 
@@ -425,6 +476,7 @@ def _explain(
     diff: frozenset[str],
     stale_seats: frozenset[int],
     their_room: int,
+    remembered: bool = False,
 ) -> str:
     """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
     if not ours and theirs and args and unmet_requirement(scene, before, verb, args[0]):
@@ -437,10 +489,31 @@ def _explain(
             return "held_object_room"
     if args and args[0] in scene.body_parts and ours and not theirs:
         return "body_parts"
+    if verb == "grab" and ours and not theirs and remembered:
+        return "poured_water"
+    if verb == "grab" and ours and theirs and _grabbed_off_the_floor(scene, before, args[0]):
+        if all(a.startswith("near_") for a in diff):
+            return "grab_neighbour"
+    if verb == "pour" and ours and theirs and not diff - {_inside_ap(scene, args)}:
+        return "pour_held"
+    if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
+        return "nesting_cycle"
     seats = frozenset(scene.sit_ap.values())
-    if stale_seats and verb == "sit" and (diff <= seats or (ours and not theirs)):
+    if stale_seats and verb in ("sit", "lie") and (diff <= seats or (ours and not theirs)):
         return "stale_seat"
     return ""
+
+
+def _grabbed_off_the_floor(scene: Scene, state: State, x: int) -> bool:
+    """Whether ``x`` lies on nothing (its parent is a room) and is next to something."""
+    p = scene.parent_of(state, x)
+    return p >= 0 and scene.objects[p].is_room and bool(scene.proximity[x])
+
+
+def _inside_ap(scene: Scene, args: tuple[int, ...]) -> str:
+    """``<x>_inside_<dest>`` of a [pour] (``""`` when that is no AP of the scene)."""
+    slot = scene.grab_slot.get(args[0])
+    return "" if slot is None else scene.rel_ap[slot].get(args[1] * 2 + INSIDE, "")
 
 
 def compare(
@@ -450,7 +523,10 @@ def compare(
 
     After every step both the executability and every state AP are compared; after a
     disagreement VirtualHome is re-synchronised from our state (so one difference is counted
-    once, not for every later step). Returns (number of steps, the disagreements).
+    once, not for every later step), and so it is after every [pour] it executed: the
+    poured object's INSIDE edge that VirtualHome keeps (``pour_held``) would otherwise
+    show later as a different ``near_*`` where the recipient is no container. Returns
+    (number of steps, the disagreements).
 
     :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
@@ -459,7 +535,9 @@ def compare(
     out: list[Disagreement] = []
     n = 0
     for n, (verb, args) in enumerate(actions, start=1):
-        stale = oracle.seats() - {s[3]}
+        stale = oracle.seats() - {s[3]}  # lying on a bed: stale once one sits up
+        held = args and args[0] in (s[4], s[5])
+        remembered = bool(args) and not held and oracle.remembers_grab(args[0])
         prev = oracle.state
         nxt = transition(scene, s, verb, args)
         ours = not isinstance(nxt, str)
@@ -469,9 +547,15 @@ def compare(
         if ours != theirs or mine != their:
             only_o, only_t = mine - their, their - mine
             their_room = oracle.room_of(args[0], prev) if args else -1
-            why = _explain(scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room)
+            why = _explain(
+                scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room, remembered
+            )
             line = script_line(scene, verb, args)
             out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
             oracle.load(after)
+        elif verb == "pour" and theirs:  # its lasting INSIDE edge ("pour_held") is dropped,
+            memory = dict(oracle.state.executor_data)  # what it remembers grabbing is kept
+            oracle.load(after)
+            oracle.state.executor_data.update(memory)
         s = after
     return n, out
