@@ -47,6 +47,7 @@ NESTED = {
         {"name": "plate", "on": "table", "properties": ["GRABBABLE", "SURFACES", "RECIPIENT"]},
         {"name": "milk", "on": "table", "properties": ["GRABBABLE", "POURABLE"]},
         {"name": "water", "on": "table", "properties": ["GRABBABLE", "DRINKABLE"]},
+        {"name": "shirt", "on": "table", "properties": ["GRABBABLE", "CLOTHES"]},
         {"name": "hands", "properties": ["BODY_PART"], "states": ["DIRTY"]},
     ],
 }
@@ -116,9 +117,14 @@ def test_each_deliberate_difference_happens_and_is_named():
                 "[putback] <tray> <plate>",
             ],
         ),
-        "poured_water": run(
+        "stale_grab": run(
             Scene.from_dict(NESTED),
             ["[walk] <water>", "[grab] <water>", "[pour] <water> <bowl>", "[grab] <water>"],
+        ),
+        "worn_near": run(
+            Scene.from_dict(NESTED),
+            ["[walk] <shirt>", "[grab] <shirt>", "[puton] <shirt>", "[walk] <milk>",
+             "[grab] <milk>", "[drop] <milk>", "[grab] <milk>"],
         ),
         "grab_neighbour": vh.compare(
             *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
@@ -160,6 +166,18 @@ def _chair_next_to_desk(lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[
         verb, *args = line.split(" ")
         acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
     return scene, acts
+
+
+@pytest.mark.slow
+@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(k=st.integers(0, 517), draws=draws_strategy(60))
+def test_virtualhome_graph_scenes_agree_with_evolving_graph(k, draws):
+    """Every verb on a real VirtualHome graph (one of the 518 programs' initial graphs):
+    grabbable plates and baskets, plugs, doors left alone, Unity's proximity."""
+    from safe_llm_gym.envs.household.graph import scene_from_graph
+
+    scene = scene_from_graph(vh.program_pairs()[k][1])
+    assert undocumented(scene, draws) == []
 
 
 def test_a_real_disagreement_is_reported_undocumented(monkeypatch):

@@ -84,6 +84,8 @@ VERBS: dict[str, int] = {
     "plugin": 1,
     "plugout": 1,
     "putobjback": 1,
+    "puton": 1,
+    "putoff": 1,
 }
 
 #: The verbs grounded in YAML scenes (``envs/household.yaml``: the benchmark's action space):
@@ -141,7 +143,8 @@ def ground_actions(scene: Scene, verbs: Iterable[str] | None = None) -> tuple[Gr
     preconditions are checked by :func:`~.executor.transition`. Where verbs beyond
     :data:`CORE_VERBS` are grounded (VirtualHome graph scenes), so is what VirtualHome's
     executor allows beyond the types: ``putback`` onto containers, ``putin`` into
-    surfaces, ``find`` of body parts.
+    surfaces, ``find``, ``touch``, ``wipe``, ... of body parts. (VirtualHome puts anything
+    on anything, a bookmark on a book; ours puts on and in surfaces and containers only.)
 
     Example:
         >>> from safe_llm_gym.envs.household import load_world
@@ -182,7 +185,7 @@ def ground_actions(scene: Scene, verbs: Iterable[str] | None = None) -> tuple[Gr
     out += [("drink", (o.index,)) for o in grabs if o.has("DRINKABLE") or o.has("RECIPIENT")]
     out += [("eat", (o.index,)) for o in things if o.has("EATABLE")]
     out += [("drop", (o.index,)) for o in grabs]
-    out += _further(scene, things, grabs)
+    out += _further(scene, [o for o in objs if not o.is_room] if vh else things, grabs)
     return tuple(_ground(scene, verb, args) for verb, args in out if verb in verbs)
 
 
@@ -219,6 +222,8 @@ def _further(
         out += [(verb, (o.index,)) for o in things if o.has("HAS_PLUG")]
     if scene.remembers_grabs:  # it needs to know where a held object came from
         out += [("putobjback", (g.index,)) for g in grabs]
+    for verb in ("puton", "putoff"):
+        out += [(verb, (g.index,)) for g in grabs if g.has("CLOTHES")]
     return out
 
 
@@ -239,7 +244,8 @@ def parse_script_line(line: str) -> tuple[str, tuple[tuple[str, int | None], ...
     Accepts ``[Walk] <kitchen>``, ``[putin] <salmon> (1) <microwave> (2)``, VirtualHome's
     ``(1.20)`` ids (node 20: its program files write ``(1.<id>)``), the multi-agent prefix
     ``<char0> [walk] ...``, a few verb aliases (``[puton]`` with two objects =
-    ``[putback]``), and ``<Kitchen Table>`` (lower-cased, spaces become ``_``).
+    ``[putback]``; with one it puts clothes on), and ``<Kitchen Table>`` (lower-cased,
+    spaces become ``_``).
 
     :raises ScriptError: the line has no ``[verb]``, an unknown verb or the wrong arity.
     """
@@ -263,6 +269,8 @@ def parse_script_line(line: str) -> tuple[str, tuple[tuple[str, int | None], ...
         pos = am.end()
         while pos < len(rest) and rest[pos].isspace():
             pos += 1
+    if verb == "putback" and m.group(1).lower() == "puton" and len(args) == 1:
+        verb = "puton"  # [puton] <clothes>: wear them; [puton] <x> <table>: [putback]
     if len(args) != VERBS[verb]:
         raise ScriptError(f"[{verb}] takes {VERBS[verb]} object(s), got {len(args)} in {line!r}")
     return verb, tuple(args)

@@ -62,6 +62,9 @@ putobjback  holding the object; as ``putin``/``putback`` to where it was grabbed
             from (as ``drop`` when that was the floor); where that put is not
             executable, VirtualHome's executor still reports success and changes
             nothing, and so does ours
+puton       holding CLOTHES; one then wears them (they leave the hand and stay,
+            close by, in the room where they were put on, as in VirtualHome)
+putoff      wearing the clothes; then no longer
 =========== ====================================================================
 
 Which objects each verb is grounded for (the property it needs: ``read`` a READABLE one,
@@ -93,6 +96,7 @@ from safe_llm_gym.envs.household.model import (
     ON_BIT,
     OPEN_BIT,
     PLUG_BIT,
+    WORN_BIT,
     State,
     flag_mask,
     held_from,
@@ -249,6 +253,8 @@ def _find(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     room, close, _facing, sit_on, rh, lh, parents, flags = state
     (x,) = args
     if not scene.is_near(state, x):
+        if x in scene.grab_slot and scene.flag(state, x, WORN_BIT):  # VirtualHome's rule
+            return f"you wear {_o(scene, x)}: it is on you, but you walked away from it"
         return _walk(scene, state, verb, args)
     if x in scene.body_parts or x in close:
         return (room, close, -1, sit_on, rh, lh, parents, flags)
@@ -277,6 +283,8 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     code = parents[slot]
     if code < 0:
         return f"you already hold {_o(scene, x)}"
+    if scene.flag(state, x, WORN_BIT):
+        return f"you wear {_o(scene, x)}: [putoff] it before [grab]"
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
     p = code >> 1
@@ -380,6 +388,8 @@ def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
         return why
     new_parents = parents[:slot] + (code,) + parents[slot + 1 :]
     new_close = close | {dest} if dest >= 0 else close | {x}
+    if dest in scene.grab_slot:  # put on or in a grabbable: close to it too, until one walks
+        new_close = new_close | {x}
     nrh = -1 if rh == x else rh
     nlh = -1 if lh == x else lh
     return (room, new_close, facing, sit_on, nrh, nlh, new_parents, flags)
@@ -413,6 +423,34 @@ def _putobjback(scene: Scene, state: State, verb: str, args: tuple[int, ...]) ->
     again = "putin" if origin & 1 == INSIDE else "putback"
     nxt = _put(scene, state, again, (x, origin >> 1))
     return state if isinstance(nxt, str) else nxt  # VirtualHome's: a failed put-back is a no-op
+
+
+def _puton(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[puton]`` clothes one holds (they leave the hand; one wears them where one stands)."""
+    room, close, facing, sit_on, rh, lh, parents, flags = state
+    x = args[0]
+    if rh != x and lh != x:
+        return f"you are not holding {_o(scene, x)}: [grab] it before [puton]"
+    why = unmet_requirement(scene, state, verb, x)
+    if why:
+        return why
+    slot = scene.grab_slot[x]
+    new_parents = parents[:slot] + (room * 2 + INSIDE,) + parents[slot + 1 :]
+    nrh, nlh = (-1 if rh == x else rh), (-1 if lh == x else lh)
+    worn = flags | flag_mask(x, WORN_BIT)
+    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, worn)
+
+
+def _putoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
+    """``[putoff]`` clothes one wears (they stay where they were put on)."""
+    x = args[0]
+    if not scene.flag(state, x, WORN_BIT):
+        return f"you do not wear {_o(scene, x)}: [puton] it before [putoff]"
+    why = unmet_requirement(scene, state, verb, x)
+    if why:
+        return why
+    room, close, facing, sit_on, rh, lh, parents, flags = state
+    return (room, close, facing, sit_on, rh, lh, parents, flags & ~flag_mask(x, WORN_BIT))
 
 
 def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -699,4 +737,6 @@ HANDLERS: dict[str, Handler] = {
     "plugin": _plug,
     "plugout": _plug,
     "putobjback": _putobjback,
+    "puton": _puton,
+    "putoff": _putoff,
 }

@@ -19,13 +19,20 @@ with VirtualHome class names and ids resolve. Where an object stands is the firs
 ``ON`` targets, then its ``INSIDE`` targets that are not rooms, then its room; a grabbable
 on or in several things keeps the others too until it is moved
 (:attr:`Scene.also_placed`). States
-``OPEN``/``CLOSED`` (``CAN_OPEN``), ``ON``/``OFF`` (``HAS_SWITCH``) and ``CLEAN``/``DIRTY``
-are kept. A seat faces its first ``LOOKABLE`` ``FACING`` target. Simplifications of our
-model, each making a program fail here where it may run in VirtualHome: an object that is
-``GRABBABLE`` and also ``SURFACES``/``CONTAINERS`` (chairs, trays, mats in VirtualHome's
-scenes) is static here; ``water`` is not grabbable; Unity's object-to-object ``CLOSE`` edges
-are kept (:attr:`Scene.proximity`: what a close object is next to is near, VirtualHome's
-"loose" closeness, until one of the two is moved); doors and plugs are not modelled.
+``OPEN``/``CLOSED`` (``CAN_OPEN``; desks and windows that state one are openable, as
+VirtualHome's executor has it), ``ON``/``OFF`` (``HAS_SWITCH``), ``CLEAN``/``DIRTY`` and
+``PLUGGED_IN``/``PLUGGED_OUT`` (``HAS_PLUG``) are kept, and the character's ``SITTING``
+(on its ``ON`` seat, or on none) or ``LYING``. A seat faces its first ``LOOKABLE``
+``FACING`` target. ``GRABBABLE`` objects that are also ``SURFACES``/``CONTAINERS``
+(plates, baskets, chairs, mats) are grabbable, with what lies on or in them (grabbing one
+leaves its contents in the room, as VirtualHome does); ``water`` is grabbable (VirtualHome's
+[grab] takes it). Unity's object-to-object ``CLOSE`` edges are kept
+(:attr:`Scene.proximity`: what a close object is next to is near, VirtualHome's "loose"
+closeness, until one of the two is moved). Graph scenes ground every verb of
+:data:`~.actions.VERBS` (YAML scenes the core ones), and held objects remember where they
+were grabbed from (``[putobjback]``). Not modelled: doors (VirtualHome refuses to walk
+through a closed one; ours walks anywhere), geometry, and what the deliberate differences
+of :data:`~.virtualhome.DELIBERATE` list.
 
 Example:
     >>> graph = {"nodes": [
@@ -216,6 +223,9 @@ def _index_graph(g: Mapping[str, Any]) -> _Graph:
         pr = frozenset(str(p).upper() for p in by_id[i].get("properties", [])) & PROPERTIES
         if by_id[i]["class_name"] == "water":  # VirtualHome's [grab] takes water too
             pr = pr | {"GRABBABLE"}
+        words = {str(w).upper() for w in by_id[i].get("states", [])}
+        if by_id[i]["class_name"] in ("desk", "window") and words & {"OPEN", "CLOSED"}:
+            pr = pr | {"CAN_OPEN"}  # VirtualHome's [open] takes desks and windows too
         if "GRABBABLE" in pr and "BODY_PART" in pr:
             pr = pr - {"GRABBABLE"}
         props[i] = pr

@@ -363,11 +363,19 @@ class Scene:
         for c in close:
             near.update(self.static_children[c])
         for slot, code in enumerate(state[6]):
-            if code < 0 or (code >> 1) in close:
+            if code < 0 or (code >> 1) in close or self._on_held(state, code):
                 near.add(self.grabbables[slot])
         if self._prox:
             near.update(self._next_to_close(state))
         return near
+
+    def _on_held(self, state: State, code: int) -> bool:
+        """Whether placement ``code`` is ON a held object (a cup on the tray one carries: near,
+        VirtualHome's loose closeness; inside a held box, only while close)."""
+        if code & 1 != ON:
+            return False
+        slot = self.grab_slot.get(code >> 1)
+        return slot is not None and state[6][slot] < 0
 
     def _moved(self, state: State, i: int) -> bool:
         slot = self.grab_slot.get(i)
@@ -389,7 +397,9 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            return code < 0 or (code >> 1) in close or (self._prox and self._near_by(state, i))
+            if code < 0 or (code >> 1) in close or self._on_held(state, code):
+                return True
+            return self._prox and self._near_by(state, i)
         return self.static_parent[i] in close or (self._prox and self._near_by(state, i))
 
     def _near_by(self, state: State, i: int) -> bool:
@@ -435,7 +445,7 @@ class Scene:
                     out.append(ap)
                 if also[slot] and code == initial[slot]:
                     out.extend(rel_ap[slot][c] for c in also[slot] if c in rel_ap[slot])
-                if (code >> 1) in close:
+                if (code >> 1) in close or self._on_held(state, code):
                     out.append(near_ap[grabbables[slot]])
         for bit, a, b in self.flag_aps:
             out.append(a if flags >> bit & 1 else b)

@@ -46,11 +46,13 @@ from typing import Any
 from safe_llm_gym.envs.household.executor import carries, transition, unmet_requirement
 from safe_llm_gym.envs.household.model import (
     CLEAN_BIT,
+    HELD,
     INSIDE,
     ON,
     ON_BIT,
     OPEN_BIT,
     PLUG_BIT,
+    WORN_BIT,
     held_origin,
     is_lying,
     lying_on,
@@ -180,6 +182,11 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
         }
     )
     edges = _object_edges(scene, state) + _character_edges(scene, state, cid)
+    edges += [
+        (scene.objects[g].id, "ON", cid)
+        for g in scene.grabbables
+        if scene.flag(state, g, WORN_BIT)  # clothes one wears are ON the character
+    ]
     return {
         "nodes": nodes,
         "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
@@ -217,7 +224,8 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
             continue
         edges.append((ids[i], "INSIDE", ids[scene.room_of(state, p)]))
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
-        edges.append((ids[p], "CLOSE", ids[i]))
+        if not (rel_code == INSIDE and scene.parent_of(state, p) == HELD):
+            edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops)
         if code == scene.initial_parents[slot]:
             for c in scene.also_placed[slot]:
                 edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
@@ -449,15 +457,23 @@ DELIBERATE: dict[str, str] = {
         "held and inside at once, and stays inside wherever it is put later; ours keeps one "
         "place per object, the hand (only water, which VirtualHome lets go of, ends inside)"
     ),
-    "poured_water": (
-        "VirtualHome's [pour] of water lets go of it but still remembers it as grabbed, so "
-        "it refuses to [grab] that water again; ours lets one grab it"
+    "stale_grab": (
+        "VirtualHome's [pour] of water and [puton] of clothes let go of the object but still "
+        "remember it as grabbed, so VirtualHome refuses to [grab] it again (and executes a "
+        "[putobjback] of it, changing nothing); ours lets one grab the water, or the clothes "
+        "once taken off, and refuses [putobjback] of what one does not hold"
     ),
     "grab_neighbour": (
         "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat, a picture "
         "on the wall in its graphs) makes the character close to one object the grabbed one "
         "was next to, the first of a Python set of node ids, and so near that object's own "
         "neighbours; ours makes the character close to the grabbed object only"
+    ),
+    "worn_near": (
+        "VirtualHome finds the clothes one wears near while the character is close to "
+        "itself, a self-CLOSE edge its [grab] of something on the floor next to the "
+        "character adds (the grabbed thing's first CLOSE neighbour is the character), until "
+        "the next [walk]; ours finds worn clothes near only from [puton] to the next [walk]"
     ),
     "nesting_cycle": (
         "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
@@ -489,11 +505,14 @@ def _explain(
             return "held_object_room"
     if args and args[0] in scene.body_parts and ours and not theirs:
         return "body_parts"
-    if verb == "grab" and ours and not theirs and remembered:
-        return "poured_water"
+    if verb in ("grab", "putobjback") and ours != theirs and remembered:
+        return "stale_grab"
     if verb == "grab" and ours and theirs and _grabbed_off_the_floor(scene, before, args[0]):
         if all(a.startswith("near_") for a in diff):
             return "grab_neighbour"
+    worn = {scene.near_ap[g] for g in scene.grabbables if scene.flag(before, g, WORN_BIT)}
+    if ours == theirs and diff and diff <= worn:
+        return "worn_near"
     if verb == "pour" and ours and theirs and not diff - {_inside_ap(scene, args)}:
         return "pour_held"
     if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
