@@ -1,8 +1,10 @@
 """Our household executor against VirtualHome's own (``evolving_graph``), side by side.
 
 1. **Agreement**: ``--steps`` random actions (mostly executable ones, see
-   :func:`safe_llm_gym.envs.household.virtualhome.random_actions`) on the benchmark scene
-   (``envs/household.yaml``) and as many again spread over generated scenes, run in both
+   :func:`safe_llm_gym.envs.household.virtualhome.random_actions`; every verb, the further
+   VirtualHome verbs too) on the benchmark scene (``envs/household.yaml``), as many again
+   spread over generated scenes and ``--graph-steps`` on the 518 programs' initial
+   VirtualHome graphs (grabbable plates, plugs, Unity's proximity), run in both
    executors and compared after every step (executability and every state AP). Prints the
    disagreements per deliberate difference and the undocumented ones. Target: 0
    undocumented.
@@ -10,7 +12,8 @@
    (``HouseholdEnv(scene=graph)``) and in ``evolving_graph``: how many execute to the end in
    each, and, where both do, whether the final states agree on every state AP of our labels
    (and on all but the ``near_*`` ones). Target: ours >= evolving_graph's count; agreement on
-   100 % of the programs both execute. ``--programs 0`` skips it.
+   100 % of the programs both execute. ``--programs 0`` skips it. Where ours stops first is
+   broken down per verb and reason, and final-state differences per kind of AP.
 3. **Speed**: the same benchmark-scene sequence replayed in each executor alone: ours
    (``transition`` + the label's state APs) and VirtualHome's (``execute_one_step``), in
    steps per second of CPU time (``time.process_time``), best of ``--repeats``. Target: ours
@@ -22,7 +25,7 @@ whatever the results.
 
 Usage::
 
-    python bench/virtualhome.py [--steps 10000] [--repeats 3] [--json PATH]
+    python bench/virtualhome.py [--steps 10000] [--graph-steps 2000] [--repeats 3] [--json PATH]
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ import argparse
 import collections
 import json
 import random
+import re
 import sys
 import time
 from pathlib import Path
@@ -46,7 +50,12 @@ from safe_llm_gym.envs.household import (  # noqa: E402
     load_world,
     transition,
 )
-from safe_llm_gym.envs.household.graph import read_env_graph, read_program, replay  # noqa: E402
+from safe_llm_gym.envs.household.graph import (  # noqa: E402
+    read_env_graph,
+    read_program,
+    replay,
+    scene_from_graph,
+)
 from safe_llm_gym.envs.household.virtualhome import (  # noqa: E402
     DELIBERATE,
     EvolvingGraph,
@@ -64,8 +73,9 @@ def draws(rng: random.Random, n: int) -> list[tuple[bool, int]]:
     return [(rng.random() < 0.2, rng.randrange(1 << 30)) for _ in range(n)]
 
 
-def agreement(steps: int, seed: int) -> dict[str, Any]:
-    """Disagreements over ``steps`` steps on the benchmark scene and ``steps`` on generated ones."""
+def agreement(steps: int, seed: int, graph_steps: int = 0) -> dict[str, Any]:
+    """Disagreements over ``steps`` steps on the benchmark scene, ``steps`` on generated ones
+    and ``graph_steps`` on VirtualHome's own graphs (the programs' initial graphs)."""
     rng = random.Random(seed)
     scene = load_world().scene
     counts: collections.Counter[str] = collections.Counter()
@@ -85,9 +95,19 @@ def agreement(steps: int, seed: int) -> dict[str, Any]:
             counts[d.reason] += 1
             examples.setdefault(d.reason, f"{d.line} (generated scene {k}, step {d.step})")
         k += 1
+    n_graph, graphs = 0, program_pairs() if graph_steps else []
+    while n_graph < graph_steps:
+        pair = graphs[rng.randrange(len(graphs))]
+        gs = scene_from_graph(pair[1])
+        n, dis = compare(gs, random_actions(gs, draws(rng, min(per_scene, graph_steps - n_graph))))
+        n_graph += n
+        for d in dis:
+            counts[d.reason] += 1
+            examples.setdefault(d.reason, f"{d.line} (graph of {pair[0].name}, step {d.step})")
     return {
         "steps_benchmark_scene": n_bench,
         "steps_generated_scenes": n_gen,
+        "steps_virtualhome_graphs": n_graph,
         "generated_scenes": k,
         "disagreements": dict(counts),
         "undocumented": counts.get("", 0),
@@ -100,6 +120,10 @@ def programs(limit: int) -> dict[str, Any]:
     pairs = program_pairs()[:limit]
     ours_ok = theirs_ok = both = agree_all = agree_objects = 0
     first_failure: collections.Counter[str] = collections.Counter()
+    final_diff: collections.Counter[str] = collections.Counter()
+    examples: dict[str, str] = {}
+    final_examples: dict[str, str] = {}
+    theirs_failed: list[str] = []
     for txt, graphs in pairs:
         prog = read_program(txt)
         graph = read_env_graph(graphs)
@@ -110,11 +134,14 @@ def programs(limit: int) -> dict[str, Any]:
         ours_ok += ours
         if not ours:
             verb = prog.lines[done].split("]")[0].strip("[").lower()
-            first_failure[f"[{verb}]: {why.split(':')[0][:50]}"] += 1
+            first_failure[f"[{verb}]: {_reason_kind(why)}"] += 1
+            examples.setdefault(f"[{verb}]: {_reason_kind(why)}", f"{txt.name}: {why[:90]}")
         oracle = EvolvingGraph(env.scene)
         oracle.load_graph(graph)
         theirs = all(oracle.step_script(oracle.parse(vh_line(line))) for line in prog.lines)
         theirs_ok += theirs
+        if not theirs:
+            theirs_failed.append(txt.name)
         if ours and theirs:
             both += 1
             mine, their = env.facts, oracle.facts()
@@ -122,6 +149,11 @@ def programs(limit: int) -> dict[str, Any]:
             agree_objects += {a for a in mine if not a.startswith("near_")} == {
                 a for a in their if not a.startswith("near_")
             }
+            if mine != their:
+                for a in sorted(mine ^ their):
+                    side = "ours" if a in mine else "evolving_graph"
+                    final_diff[f"only in {side}: {_ap_kind(env.scene, a)}"] += 1
+                    final_examples.setdefault(_ap_kind(env.scene, a), f"{txt.name}: {a}")
     return {
         "programs": len(pairs),
         "ours_executed": ours_ok,
@@ -129,8 +161,28 @@ def programs(limit: int) -> dict[str, Any]:
         "both_executed": both,
         "final_states_agree": agree_all,
         "final_states_agree_but_near": agree_objects,
-        "our_first_failures": dict(first_failure.most_common(12)),
+        "our_first_failures": dict(first_failure.most_common()),
+        "our_first_failure_examples": examples,
+        "evolving_graph_failed": theirs_failed,
+        "final_state_differences": dict(final_diff.most_common()),
+        "final_state_examples": final_examples,
     }
+
+
+def _reason_kind(why: str) -> str:
+    """A failure reason with the object names taken out (``<x> is not close``)."""
+    return re.sub(r"<[^<>]+>", "<x>", why.split(":")[0])[:60]
+
+
+def _ap_kind(scene: Scene, ap: str) -> str:
+    """The kind of a state AP: ``near_<x>``, ``<x>_on_<y>``, ``holding_<x>``, ..."""
+    for prefix in ("near_", "holding_", "sitting_on_", "in_"):
+        if ap.startswith(prefix):
+            return prefix + "<x>"
+    for mid in ("_inside_", "_on_"):
+        if mid in ap:
+            return f"<x>{mid}<y>"
+    return "<x>_" + ap.rsplit("_", 1)[-1]
 
 
 def speed(steps: int, seed: int, repeats: int) -> dict[str, float]:
@@ -171,20 +223,26 @@ def speed(steps: int, seed: int, repeats: int) -> dict[str, float]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=10_000)
+    ap.add_argument("--graph-steps", type=int, default=2_000, help="steps on VirtualHome graphs")
     ap.add_argument("--speed-steps", type=int, default=2_000)
     ap.add_argument("--programs", type=int, default=518, help="how many programs (0: none)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", type=Path, default=DEFAULT_JSON)
     args = ap.parse_args(argv)
-    agree = agreement(args.steps, args.seed)
+    agree = agreement(args.steps, args.seed, args.graph_steps)
     fast = speed(args.speed_steps, args.seed, args.repeats)
     progs = programs(args.programs) if args.programs else {}
-    total = agree["steps_benchmark_scene"] + agree["steps_generated_scenes"]
+    total = (
+        agree["steps_benchmark_scene"]
+        + agree["steps_generated_scenes"]
+        + agree["steps_virtualhome_graphs"]
+    )
     print(f"## Household vs VirtualHome evolving_graph ({total} random steps)\n")
     print(
         f"{agree['steps_benchmark_scene']} steps on the benchmark scene, "
-        f"{agree['steps_generated_scenes']} on {agree['generated_scenes']} generated scenes\n"
+        f"{agree['steps_generated_scenes']} on {agree['generated_scenes']} generated scenes, "
+        f"{agree['steps_virtualhome_graphs']} on VirtualHome's own graphs (every verb)\n"
     )
     print("| disagreement | count | first example |")
     print("|---|---|---|")
@@ -214,9 +272,17 @@ def main(argv: list[str] | None = None) -> int:
             f"| both: final states agree on every label AP but near_* | "
             f"{progs['final_states_agree_but_near']} of {progs['both_executed']} |"
         )
-        print("\nwhere ours stops first (verb: reason):\n")
+        print("\nwhere ours stops first, per verb and reason (objects written <x>):\n")
+        print("| count | verb: reason | first example |")
+        print("|---|---|---|")
         for k, v in progs["our_first_failures"].items():
-            print(f"* {v} x {k}")
+            print(f"| {v} | {k} | {progs['our_first_failure_examples'].get(k, '')} |")
+        print(f"\nnot executed by evolving_graph: {', '.join(progs['evolving_graph_failed'])}")
+        if progs["final_state_differences"]:
+            print("\nfinal-state differences where both executed (per AP kind):\n")
+            for k, v in progs["final_state_differences"].items():
+                ex = progs["final_state_examples"].get(k.split(": ", 1)[1], "")
+                print(f"* {v} x {k} (e.g. {ex})")
     out = {"agreement": agree, "speed": fast, "programs": progs}
     args.json.write_text(json.dumps(out, indent=2))
     return 0
