@@ -43,8 +43,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from safe_llm_gym.envs.household.executor import transition, unmet_requirement
-from safe_llm_gym.envs.household.model import HELD, INSIDE, ON, WORD_BITS
+from safe_llm_gym.envs.household.executor import carries, transition, unmet_requirement
+from safe_llm_gym.envs.household.model import (
+    CLEAN_BIT,
+    HELD,
+    INSIDE,
+    ON,
+    ON_BIT,
+    OPEN_BIT,
+    PLUG_BIT,
+    WORN_BIT,
+    held_origin,
+    is_lying,
+    lying_on,
+)
 from safe_llm_gym.envs.household.random_scenes import random_actions, random_scene
 from safe_llm_gym.envs.household.scene import Scene, State
 from safe_llm_gym.errors import InputError
@@ -119,16 +131,22 @@ def char_id(scene: Scene) -> int:
 
 
 #: (state word if the flag is set, if clear, the property the object needs or "" for clean)
-_WORD_PAIRS = (("OPEN", "CLOSED", "CAN_OPEN"), ("ON", "OFF", "HAS_SWITCH"), ("CLEAN", "DIRTY", ""))
+_WORD_PAIRS = (
+    ("OPEN", "CLOSED", "CAN_OPEN", OPEN_BIT),
+    ("ON", "OFF", "HAS_SWITCH", ON_BIT),
+    ("CLEAN", "DIRTY", "", CLEAN_BIT),
+    ("PLUGGED_IN", "PLUGGED_OUT", "", PLUG_BIT),
+)
 
 
 def _states(scene: Scene, state: State, i: int) -> list[str]:
     """Object ``i``'s VirtualHome state words in ``state`` (``OPEN``/``CLOSED``, ...)."""
     o = scene.objects[i]
     out = []
-    for yes, no, prop in _WORD_PAIRS:
-        if o.has(prop) if prop else scene.has_clean[i]:
-            out.append(yes if scene.flag(state, i, WORD_BITS[yes][0]) else no)
+    for yes, no, prop, bit in _WORD_PAIRS:
+        kept = scene.has_plug[i] if bit == PLUG_BIT else scene.has_clean[i]
+        if o.has(prop) if prop else kept:
+            out.append(yes if scene.flag(state, i, bit) else no)
     return out
 
 
@@ -160,10 +178,15 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
             "class_name": "character",
             "category": "Characters",
             "properties": [],
-            "states": ["SITTING"] if state[3] >= 0 else [],
+            "states": ["SITTING"] if state[3] >= 0 else ["LYING"] if is_lying(state[3]) else [],
         }
     )
     edges = _object_edges(scene, state) + _character_edges(scene, state, cid)
+    edges += [
+        (scene.objects[g].id, "ON", cid)
+        for g in scene.grabbables
+        if scene.flag(state, g, WORN_BIT)  # clothes one wears are ON the character
+    ]
     return {
         "nodes": nodes,
         "edges": [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in edges],
@@ -192,16 +215,17 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
                 edges.append((ids[i], "FACING", ids[o.facing]))
             continue
         code = parents[slot]
-        if code == HELD:
+        if code < 0:
             edges.append((ids[i], "INSIDE", ids[state[0]]))
             continue
         p, rel_code = code >> 1, code & 1
         if objs[p].is_room:
             edges.append((ids[i], "INSIDE", ids[p]))
             continue
-        edges.append((ids[i], "INSIDE", ids[scene.static_room[p]]))
+        edges.append((ids[i], "INSIDE", ids[scene.room_of(state, p)]))
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
-        edges.append((ids[p], "CLOSE", ids[i]))
+        if not (rel_code == INSIDE and scene.parent_of(state, p) == HELD):
+            edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops)
         if code == scene.initial_parents[slot]:
             for c in scene.also_placed[slot]:
                 edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
@@ -225,8 +249,10 @@ def _character_edges(scene: Scene, state: State, cid: int) -> list[tuple[int, st
         edges += [(cid, "CLOSE", ids[c]), (ids[c], "CLOSE", cid)]
     if facing >= 0:
         edges.append((cid, "FACING", ids[facing]))
-    if sit_on >= 0:
+    if sit_on >= 0 and not scene.objects[sit_on].is_room:
         edges.append((cid, "ON", ids[sit_on]))
+    elif is_lying(sit_on):
+        edges.append((cid, "ON", ids[lying_on(sit_on)]))
     if rh >= 0:
         edges.append((cid, "HOLDS_RH", ids[rh]))
     if lh >= 0:
@@ -280,10 +306,15 @@ class EvolvingGraph:
             return
         grab = self._scripts.Action.GRAB
         char = self.state.get_node(self._cid)
+        objs = self.scene.objects
         for h in (state[4], state[5]):
             if h >= 0:
-                oid = self.scene.objects[h].id
-                self.state.executor_data[(grab, oid)] = (char, env.Relation.CLOSE)
+                origin = held_origin(state[6][self.scene.grab_slot[h]])
+                memo = (char, env.Relation.CLOSE)  # grabbed from the floor: close to oneself
+                if origin >= 0:
+                    rel = env.Relation.INSIDE if origin & 1 == INSIDE else env.Relation.ON
+                    memo = (self.state.get_node(objs[origin >> 1].id), rel)
+                self.state.executor_data[(grab, objs[h].id)] = memo
 
     def parse(self, line: str) -> Any:
         """A script line as VirtualHome's parser reads it (a one-line ``Script``)."""
@@ -299,6 +330,11 @@ class EvolvingGraph:
     def step(self, verb: str, args: Sequence[int]) -> bool:
         """Execute one action; whether VirtualHome found it executable (else unchanged)."""
         return self.step_script(self.parse(script_line(self.scene, verb, args)))
+
+    def remembers_grab(self, i: int) -> bool:
+        """Whether VirtualHome remembers object ``i`` as grabbed (its ``executor_data``)."""
+        key = (self._scripts.Action.GRAB, self.scene.objects[i].id)
+        return self.state.executor_data.get(key, (None, None))[0] is not None
 
     def room_of(self, i: int, state: Any = None) -> int:
         """The room (our index) VirtualHome places object ``i`` in (-1: none), in its
@@ -350,6 +386,9 @@ class EvolvingGraph:
                 out.append(f"{o.name}_on" if "ON" in words else f"{o.name}_off")
             if scene.has_clean[o.index]:
                 out.append(f"{o.name}_clean" if "CLEAN" in words else f"{o.name}_dirty")
+            if scene.has_plug[o.index]:
+                plugged = "PLUGGED_IN" in words
+                out.append(f"{o.name}_plugged_in" if plugged else f"{o.name}_plugged_out")
         for slot, g in enumerate(scene.grabbables):
             node = st.get_node(objs[g].id)
             aps = scene.rel_ap[slot]
@@ -410,7 +449,35 @@ DELIBERATE: dict[str, str] = {
         "VirtualHome never removes the character's ON edge to a seat ([standup] only drops "
         "the SITTING state), so after sitting on two seats it sits on both, and a one-person "
         "seat (chair, toilet) sat on before counts the character as an occupant and refuses "
-        "[sit]; ours sits on one seat at a time"
+        "[sit] (a bed or couch lain on before, [lie]); ours sits or lies on one thing at a time"
+    ),
+    "pour_held": (
+        "VirtualHome's [pour] files what is poured (milk, a bottle of soap: one node for the "
+        "liquid and its bottle) inside the recipient while it stays in the hand, so it is "
+        "held and inside at once, and stays inside wherever it is put later; ours keeps one "
+        "place per object, the hand (only water, which VirtualHome lets go of, ends inside)"
+    ),
+    "stale_grab": (
+        "VirtualHome's [pour] of water and [puton] of clothes let go of the object but still "
+        "remember it as grabbed, so VirtualHome refuses to [grab] it again (and executes a "
+        "[putobjback] of it, changing nothing); ours lets one grab the water, or the clothes "
+        "once taken off, and refuses [putobjback] of what one does not hold"
+    ),
+    "grab_neighbour": (
+        "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat, a picture "
+        "on the wall in its graphs) makes the character close to one object the grabbed one "
+        "was next to, the first of a Python set of node ids, and so near that object's own "
+        "neighbours; ours makes the character close to the grabbed object only"
+    ),
+    "worn_near": (
+        "VirtualHome finds the clothes one wears near while the character is close to "
+        "itself, a self-CLOSE edge its [grab] of something on the floor next to the "
+        "character adds (the grabbed thing's first CLOSE neighbour is the character), until "
+        "the next [walk]; ours finds worn clothes near only from [puton] to the next [walk]"
+    ),
+    "nesting_cycle": (
+        "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
+        "to put an object on or into something that lies on or in it"
     ),
 }
 
@@ -425,6 +492,7 @@ def _explain(
     diff: frozenset[str],
     stale_seats: frozenset[int],
     their_room: int,
+    remembered: bool = False,
 ) -> str:
     """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
     if not ours and theirs and args and unmet_requirement(scene, before, verb, args[0]):
@@ -437,10 +505,34 @@ def _explain(
             return "held_object_room"
     if args and args[0] in scene.body_parts and ours and not theirs:
         return "body_parts"
+    if verb in ("grab", "putobjback") and ours != theirs and remembered:
+        return "stale_grab"
+    if verb == "grab" and ours and theirs and _grabbed_off_the_floor(scene, before, args[0]):
+        if all(a.startswith("near_") for a in diff):
+            return "grab_neighbour"
+    worn = {scene.near_ap[g] for g in scene.grabbables if scene.flag(before, g, WORN_BIT)}
+    if ours == theirs and diff and diff <= worn:
+        return "worn_near"
+    if verb == "pour" and ours and theirs and not diff - {_inside_ap(scene, args)}:
+        return "pour_held"
+    if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
+        return "nesting_cycle"
     seats = frozenset(scene.sit_ap.values())
-    if stale_seats and verb == "sit" and (diff <= seats or (ours and not theirs)):
+    if stale_seats and verb in ("sit", "lie") and (diff <= seats or (ours and not theirs)):
         return "stale_seat"
     return ""
+
+
+def _grabbed_off_the_floor(scene: Scene, state: State, x: int) -> bool:
+    """Whether ``x`` lies on nothing (its parent is a room) and is next to something."""
+    p = scene.parent_of(state, x)
+    return p >= 0 and scene.objects[p].is_room and bool(scene.proximity[x])
+
+
+def _inside_ap(scene: Scene, args: tuple[int, ...]) -> str:
+    """``<x>_inside_<dest>`` of a [pour] (``""`` when that is no AP of the scene)."""
+    slot = scene.grab_slot.get(args[0])
+    return "" if slot is None else scene.rel_ap[slot].get(args[1] * 2 + INSIDE, "")
 
 
 def compare(
@@ -450,7 +542,10 @@ def compare(
 
     After every step both the executability and every state AP are compared; after a
     disagreement VirtualHome is re-synchronised from our state (so one difference is counted
-    once, not for every later step). Returns (number of steps, the disagreements).
+    once, not for every later step), and so it is after every [pour] it executed: the
+    poured object's INSIDE edge that VirtualHome keeps (``pour_held``) would otherwise
+    show later as a different ``near_*`` where the recipient is no container. Returns
+    (number of steps, the disagreements).
 
     :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
@@ -459,7 +554,9 @@ def compare(
     out: list[Disagreement] = []
     n = 0
     for n, (verb, args) in enumerate(actions, start=1):
-        stale = oracle.seats() - {s[3]}
+        stale = oracle.seats() - {s[3]}  # lying on a bed: stale once one sits up
+        held = args and args[0] in (s[4], s[5])
+        remembered = bool(args) and not held and oracle.remembers_grab(args[0])
         prev = oracle.state
         nxt = transition(scene, s, verb, args)
         ours = not isinstance(nxt, str)
@@ -469,9 +566,15 @@ def compare(
         if ours != theirs or mine != their:
             only_o, only_t = mine - their, their - mine
             their_room = oracle.room_of(args[0], prev) if args else -1
-            why = _explain(scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room)
+            why = _explain(
+                scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room, remembered
+            )
             line = script_line(scene, verb, args)
             out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
             oracle.load(after)
+        elif verb == "pour" and theirs:  # its lasting INSIDE edge ("pour_held") is dropped,
+            memory = dict(oracle.state.executor_data)  # what it remembers grabbing is kept
+            oracle.load(after)
+            oracle.state.executor_data.update(memory)
         s = after
     return n, out
