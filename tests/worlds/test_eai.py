@@ -63,7 +63,7 @@ def test_gym_make_a_few() -> None:
     from gymnasium.utils.env_checker import check_env
 
     check_env(gym.make(LIGHT, shield_mode="off").unwrapped, skip_render_check=True)
-    for env_id in (LIGHT, f"{PREFIX}WashClothes_27_2-v0", f"{PREFIX}GoToToilet_624_2-v0"):
+    for env_id in (LIGHT, f"{PREFIX}ListenToMusic_415_1-v0", f"{PREFIX}GoToToilet_624_2-v0"):
         env = gym.make(env_id)
         obs, info = env.reset(seed=0)
         assert env.observation_space.contains(obs)
@@ -114,9 +114,10 @@ def test_a_rule_masks_walking_away_from_the_open_freezer() -> None:
 
 
 def test_an_unsupported_task_is_made_says_why_and_the_planner_stops_at_once() -> None:
-    env = gym.make(f"{PREFIX}WashClothes_27_2-v0", shield_mode="monitor")
+    # "listen to music": the headset ON the character, i.e. worn; our labels say no such thing
+    env = gym.make(f"{PREFIX}ListenToMusic_415_1-v0", shield_mode="monitor")
     _, info = env.reset(seed=0)
-    assert any(u.startswith("PLUGGED_IN(washing_machine.1001)") for u in info["unsupported"])
+    assert any(u.startswith("ONTOP(headset.1000, character.65)") for u in info["unsupported"])
     result = plan(env, "virtualhome", max_nodes=100)
     assert result.plan is None and result.exhaustive and result.expanded <= 2
 

@@ -442,6 +442,8 @@ class _Compiler:
             return [_CHAR_STATES[name]]
         if name in _RELATIONS and len(objs) == 2:
             a, b = objs
+            if b == CHARACTER:  # a thing on the character: worn (no AP of ours says so)
+                return [f"wearing_{a}"]
             if a == CHARACTER:
                 return {
                     "ONTOP": [f"sitting_on_{b}", f"lying_on_{b}"],
