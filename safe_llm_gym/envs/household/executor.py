@@ -172,19 +172,28 @@ def _free_hand(state: State) -> int:
 
 
 def _inside_closed(scene: Scene, state: State, x: int) -> bool:
-    """Whether ``x`` is inside a closed (openable) object."""
+    """Whether ``x`` is inside a closed (openable) object (its parent, or in graph scenes
+    any other thing it is also inside)."""
     slot = scene.grab_slot.get(x)
+    hosts: list[int] = []
     if slot is not None:
         code = state[6][slot]
-        if code < 0 or code & 1 != INSIDE:
+        if code < 0:
             return False
-        p = code >> 1
+        hosts = [code]
+        if code == scene.initial_parents[slot]:
+            hosts += scene.also_placed[slot]
     else:
         p = scene.static_parent[x]
-        if p < 0 or scene.static_relation[x] != INSIDE:
-            return False
-    o = scene.objects[p]
-    return not o.is_room and o.has("CAN_OPEN") and not state[7] >> (FLAG_STRIDE * p + OPEN_BIT) & 1
+        if p >= 0:
+            hosts = [p * 2 + scene.static_relation[x], *scene.static_hosts[x]]
+    for c in hosts:
+        p = c >> 1
+        o = scene.objects[p]
+        if c & 1 == INSIDE and not o.is_room and o.has("CAN_OPEN"):
+            if not state[7] >> (FLAG_STRIDE * p + OPEN_BIT) & 1:
+                return True
+    return False
 
 
 def _not_near(scene: Scene, verb: str, i: int) -> str:
@@ -239,6 +248,15 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         return (x, frozenset(), -1, -1, rh, lh, parents, flags)
     p = scene.parent_of(state, x)
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
+    slot = scene.grab_slot.get(x)
+    if slot is None:  # and what else it stands on or in (VirtualHome's [walk])
+        initial = scene.initial_parents
+        for h in (c >> 1 for c in scene.static_hosts[x]):
+            slot_h = scene.grab_slot.get(h)
+            if slot_h is None or parents[slot_h] == initial[slot_h]:
+                walked = walked | {h}
+    elif parents[slot] == scene.initial_parents[slot] and scene.also_placed[slot]:
+        walked = walked.union(c >> 1 for c in scene.also_placed[slot])
     if objs[x].has("CAN_OPEN"):  # walking to a box makes what is inside it close too
         inside = x * 2 + INSIDE
         walked = walked.union(
@@ -527,7 +545,16 @@ def _eat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
 def _on_count(scene: Scene, state: State, x: int) -> int:
     """How many things are on ``x``: static objects, grabbables, the character lying on it."""
     lying = 1 if state[3] == lying_on(x) else 0
-    return scene.static_on_count[x] + state[6].count(x * 2 + ON) + lying
+    slot = scene.grab_slot.get(x)
+    unmoved = slot is None or state[6][slot] == scene.initial_parents[slot]
+    also = len(scene.also_on_it[x]) if unmoved else 0  # a bed also ON the mat
+    on = x * 2 + ON  # and grabbables also ON it where they started (a mouse on the pad)
+    also += sum(
+        1
+        for k, codes in enumerate(scene.also_placed)
+        if on in codes and state[6][k] == scene.initial_parents[k]
+    )
+    return scene.static_on_count[x] + state[6].count(x * 2 + ON) + lying + also
 
 
 #: How many may lie on a bed or couch of a VirtualHome class; others take 1 (VirtualHome's

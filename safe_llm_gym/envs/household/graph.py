@@ -138,7 +138,14 @@ class _Graph:
     body: set[int]
 
     def targets(self, i: int, rel: str) -> list[int]:
-        return self.out.get((i, rel), [])
+        return [t for t in self.out.get((i, rel), []) if t in self.index]
+
+    def by_id_of(self, k: int) -> int:
+        """The node id of object index ``k``."""
+        return self._ids[k]
+
+    def __post_init__(self) -> None:
+        self._ids = {k: i for i, k in self.index.items()}
 
 
 def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
@@ -173,9 +180,29 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
         proximity,
         also_placed,
         has_plug=has_plug,
+        static_hosts=_static_hosts(g, static_parent),
         start_seat=_start_seat(g, start),
         verbs=frozenset(VERBS),
     )
+
+
+def _static_hosts(g: _Graph, static_parent: list[int]) -> list[list[int]]:
+    """Per static object, the placement codes (``host * 2 + ON/INSIDE``) of the further
+    things it stands on or in besides its parent (VirtualHome's [walk] to it makes all of
+    them close; a grabbable one, a mat under a bed, only until it is moved)."""
+    out: list[list[int]] = [[] for _ in g.index]
+    for i in g.things:
+        if i in g.grab or i in g.body:
+            continue
+        k = g.index[i]
+        codes = {g.index[t] * 2 + ON for t in g.targets(i, "ON")}
+        codes |= {g.index[t] * 2 + INSIDE for t in g.targets(i, "INSIDE") if t not in g.rooms}
+        out[k] = sorted(
+            c
+            for c in codes
+            if c >> 1 not in (static_parent[k], k) and g.by_id_of(c >> 1) not in g.body
+        )
+    return out
 
 
 def _start_seat(g: _Graph, room: int) -> int:

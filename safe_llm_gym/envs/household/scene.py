@@ -152,6 +152,7 @@ class Scene:
         proximity: Sequence[Sequence[int]] | None = None,
         also_placed: Sequence[Sequence[int]] | None = None,
         has_plug: Sequence[bool] | None = None,
+        static_hosts: Sequence[Sequence[int]] | None = None,
         start_seat: int = -1,
         verbs: frozenset[str] | None = None,
     ) -> None:
@@ -214,6 +215,21 @@ class Scene:
         #: per object, whether it is plugged in or out at all (``HAS_PLUG`` objects of graph
         #: scenes that state ``PLUGGED_IN``/``PLUGGED_OUT``; none in YAML scenes)
         self.has_plug: tuple[bool, ...] = tuple(has_plug) if has_plug is not None else (False,) * n
+        #: per static object, the placement codes of the further things it stands on or in
+        #: (a VirtualHome graph's bed ON the floor and ON a mat): walking to it makes them
+        #: close too, and it is near while one it stands ON is close (a grabbable one only
+        #: until it is moved)
+        self.static_hosts: tuple[tuple[int, ...], ...] = (
+            tuple(tuple(h) for h in static_hosts) if static_hosts is not None else ((),) * n
+        )
+        on_hosts: list[list[int]] = [[] for _ in range(n)]
+        for i, codes in enumerate(self.static_hosts):
+            for c in codes:
+                if c & 1 == ON:
+                    on_hosts[c >> 1].append(i)
+        #: per object, the static objects that also stand ON it (near while it is close)
+        self.also_on_it: tuple[tuple[int, ...], ...] = tuple(tuple(x) for x in on_hosts)
+        self._also_on = any(self.also_on_it)
         #: the ``sit_on`` code the character starts with (-1: standing; a room: sitting on
         #: no seat, as some VirtualHome graphs start)
         self.start_seat = start_seat
@@ -367,7 +383,17 @@ class Scene:
                 near.add(self.grabbables[slot])
         if self._prox:
             near.update(self._next_to_close(state))
+        if self._also_on:
+            near.update(self._on_close(state))
         return near
+
+    def _on_close(self, state: State) -> set[int]:
+        """Static objects that also stand ON a close object (graph scenes), not moved."""
+        out: set[int] = set()
+        for c in state[1]:
+            if self.also_on_it[c] and not self._moved(state, c):
+                out.update(self.also_on_it[c])
+        return out
 
     def _on_held(self, state: State, code: int) -> bool:
         """Whether placement ``code`` is ON a held object (a cup on the tray one carries: near,
@@ -400,7 +426,12 @@ class Scene:
             if code < 0 or (code >> 1) in close or self._on_held(state, code):
                 return True
             return self._prox and self._near_by(state, i)
-        return self.static_parent[i] in close or (self._prox and self._near_by(state, i))
+        if self.static_parent[i] in close or (self._prox and self._near_by(state, i)):
+            return True
+        return self._also_on and any(
+            c >> 1 in close and c & 1 == ON and not self._moved(state, c >> 1)
+            for c in self.static_hosts[i]
+        )
 
     def _near_by(self, state: State, i: int) -> bool:
         """Whether ``i`` is next to a close object (graph scenes' proximity), neither moved."""
@@ -429,6 +460,8 @@ class Scene:
         children = self.static_children
         if self._prox:
             out.extend(near_ap[t] for t in self._next_to_close(state))
+        if self._also_on:
+            out.extend(near_ap[t] for t in self._on_close(state))
         for c in close:
             out.append(near_ap[c])
             for k in children[c]:

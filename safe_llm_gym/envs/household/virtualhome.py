@@ -213,6 +213,11 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
                 edges += [(ids[i], rel, ids[p]), (ids[p], "CLOSE", ids[i])]
             if o.facing >= 0:
                 edges.append((ids[i], "FACING", ids[o.facing]))
+            for c in scene.static_hosts[i]:  # graph scenes: a bed also ON a mat
+                h = c >> 1
+                slot_h = scene.grab_slot.get(h)
+                if slot_h is None or parents[slot_h] == scene.initial_parents[slot_h]:
+                    edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[h]))
             continue
         code = parents[slot]
         if code < 0:
