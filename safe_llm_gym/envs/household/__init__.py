@@ -20,7 +20,8 @@ Contents:
   :mod:`.generate` -- generated (non-benchmark) tasks.
 
 Checked against VirtualHome: ``tests/worlds/test_virtualhome.py`` runs random action
-sequences on the benchmark scene and on generated scenes in ours and in ``evolving_graph``
+sequences (every verb) on the benchmark scene, on generated scenes and on VirtualHome's own
+graphs in ours and in ``evolving_graph``
 (``ScriptExecutor`` on the exported graph) and compares, after every step, executability and
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count. Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
@@ -42,15 +43,45 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   ours keeps body parts always at hand.
 * ``stale_seat`` -- VirtualHome never removes the character's ``ON`` edge to a seat
   (``[standup]`` only drops the ``SITTING`` state): after sitting on two seats it sits on
-  both, and a one-person seat sat on before counts the character as an occupant and refuses
-  ``[sit]``. Ours sits on one seat at a time.
+  both, and a one-person seat sat on (or a bed lain on) before counts the character as an
+  occupant and refuses ``[sit]``/``[lie]``. Ours sits or lies on one thing at a time.
+* ``pour_held`` -- VirtualHome's ``[pour]`` files what is poured inside the recipient while
+  it stays in the hand (one node for the milk and its bottle); ours keeps one place per
+  object, the hand (water, which VirtualHome lets go of, ends inside the recipient).
+* ``stale_grab`` -- after ``[pour]`` of water or ``[puton]`` of clothes VirtualHome still
+  remembers the object as grabbed: it refuses to ``[grab]`` it again (and "executes" a
+  ``[putobjback]`` of it, changing nothing); ours does not.
+* ``worn_near`` -- VirtualHome finds worn clothes near while the character is close to
+  itself (a self-``CLOSE`` edge its ``[grab]`` of something on the floor adds); ours finds
+  them near from ``[puton]`` to the next ``[walk]``.
+* ``grab_neighbour`` -- VirtualHome's ``[grab]`` of a thing lying on nothing (a chair, a mat)
+  makes the character close to one object it was next to, the first of a Python set of
+  node ids; ours makes it close to the grabbed thing only.
+* ``nesting_cycle`` -- VirtualHome lets one put a plate on a tray that lies on that plate;
+  ours refuses to put an object on or in something that lies on or in it.
+
+Verbs (:data:`VERBS`; what each needs and does: the table in :mod:`.executor`): the
+eighteen core ones (``walk find grab open close switchon switchoff putin putback sit standup
+lookat turnto watch wash drink eat drop``) are the benchmark's action space (YAML scenes
+ground only them, so ``envs/household.yaml``'s 746 actions are unchanged); VirtualHome
+graph scenes (and YAML scenes that say ``verbs: all``) also ground ``touch pointat type read
+push pull move squeeze cut greet sleep wakeup lie wipe pour plugin plugout putobjback puton
+putoff`` (``[rinse]``/``[scrub]`` are ``[wash]``, ``[run]`` is ``[walk]``, ``[release]`` is
+``[drop]``, ``[puton] <x> <y>`` is ``[putback]``). States: open/closed, on/off, clean/dirty,
+plugged in/out (graph scenes' ``HAS_PLUG`` objects that state it), worn (clothes), where
+each grabbable is (grabbables may lie on or in grabbable plates and baskets; grabbing one
+leaves its contents in the room), where a held object was grabbed from (graph scenes:
+``[putobjback]``), the character sitting (on a seat, or on none as some VirtualHome graphs
+start) or lying. Not modelled: doors (VirtualHome refuses to walk through a closed one; ours
+walks anywhere), putting things on what is neither a surface nor a container (VirtualHome
+puts a bookmark on a book), geometry, more than one character.
 
 AP vocabulary (``HouseholdEnv(...).propositions``): one event AP per grounded action,
 ``<verb>_<object>[_<object>]`` (``walk_kitchen``, ``grab_salmon``,
 ``putin_salmon_microwave``, ``standup``), and the state APs ``in_<room>``, ``sitting``,
 ``sitting_on_<seat>``, ``holding_<o>``, ``near_<o>``, ``<o>_open``/``<o>_closed``,
-``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``, ``<o>_inside_<container>``,
-``<o>_on_<surface>``.
+``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``, ``<o>_plugged_in``/``<o>_plugged_out``
+(graph scenes), ``<o>_inside_<container>``, ``<o>_on_<surface>``.
 
 Example:
     >>> env = HouseholdEnv(task="WatchTV")

@@ -337,6 +337,8 @@ def _objects(g: _Graph) -> tuple[int, list[bool], list[bool], list[SceneObject]]
             has_clean[k] = True
             if "CLEAN" in states:
                 flags |= flag_mask(k, model.CLEAN_BIT)
+        if "CLOTHES" in pr and any(c in g.chars for c in g.out.get((i, "ON"), [])):
+            flags |= flag_mask(k, model.WORN_BIT)  # clothes ON the character: worn
         if "HAS_PLUG" in pr and states & {"PLUGGED_IN", "PLUGGED_OUT"}:
             has_plug[k] = True
             if "PLUGGED_IN" in states:
