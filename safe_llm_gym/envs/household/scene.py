@@ -230,6 +230,11 @@ class Scene:
         #: per object, the static objects that also stand ON it (near while it is close)
         self.also_on_it: tuple[tuple[int, ...], ...] = tuple(tuple(x) for x in on_hosts)
         self._also_on = any(self.also_on_it)
+        #: whether grabbables may lie on grabbables (a plate that is a surface)
+        self._nested = any(
+            self.objects[g].has("SURFACES") or self.objects[g].has("CONTAINERS")
+            for g in self.grabbables
+        )
         #: the ``sit_on`` code the character starts with (-1: standing; a room: sitting on
         #: no seat, as some VirtualHome graphs start)
         self.start_seat = start_seat
@@ -379,7 +384,7 @@ class Scene:
         for c in close:
             near.update(self.static_children[c])
         for slot, code in enumerate(state[6]):
-            if code < 0 or (code >> 1) in close or self._on_held(state, code):
+            if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
                 near.add(self.grabbables[slot])
         if self._prox:
             near.update(self._next_to_close(state))
@@ -423,7 +428,7 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            if code < 0 or (code >> 1) in close or self._on_held(state, code):
+            if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
                 return True
             return self._prox and self._near_by(state, i)
         if self.static_parent[i] in close or (self._prox and self._near_by(state, i)):
@@ -478,7 +483,7 @@ class Scene:
                     out.append(ap)
                 if also[slot] and code == initial[slot]:
                     out.extend(rel_ap[slot][c] for c in also[slot] if c in rel_ap[slot])
-                if (code >> 1) in close or self._on_held(state, code):
+                if (code >> 1) in close or (self._nested and self._on_held(state, code)):
                     out.append(near_ap[grabbables[slot]])
         for bit, a, b in self.flag_aps:
             out.append(a if flags >> bit & 1 else b)
