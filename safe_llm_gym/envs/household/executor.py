@@ -528,20 +528,6 @@ def _wash(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT))
 
 
-def _drink(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    x = args[0]
-    if state[4] != x and state[5] != x:
-        return f"you are not holding {_o(scene, x)}: [grab] it before [drink]"
-    return unmet_requirement(scene, state, verb, x) or state
-
-
-def _eat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    x = args[0]
-    if not scene.is_near(state, x):
-        return _not_near(scene, verb, x)
-    return unmet_requirement(scene, state, verb, x) or state
-
-
 def _on_count(scene: Scene, state: State, x: int) -> int:
     """How many things are on ``x``: static objects, grabbables, the character lying on it."""
     lying = 1 if state[3] == lying_on(x) else 0
@@ -620,7 +606,7 @@ def _move(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
 
 
 def _near_only(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    """``[type]``: the object is near; changes nothing."""
+    """``[eat]``, ``[type]``: the object is near; changes nothing."""
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
@@ -628,7 +614,7 @@ def _near_only(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
 
 
 def _held_only(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    """``[read]``: holding the object; changes nothing."""
+    """``[drink]``, ``[read]``: holding the object; changes nothing."""
     x = args[0]
     if state[4] != x and state[5] != x:
         return f"you are not holding {_o(scene, x)}: [grab] it before [{verb}]"
@@ -743,8 +729,8 @@ HANDLERS: dict[str, Handler] = {
     "turnto": _turnto,
     "watch": _watch,
     "wash": _wash,
-    "drink": _drink,
-    "eat": _eat,
+    "drink": _held_only,
+    "eat": _near_only,
     "drop": _put,
     "touch": _touch,
     "pointat": _lookat,
