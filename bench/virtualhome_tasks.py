@@ -21,7 +21,7 @@ Prints Markdown and writes JSON to ``bench/virtualhome_tasks.json`` (git-ignored
 
 Usage::
 
-    python bench/virtualhome_tasks.py [--max-nodes 2000] [--only GLOB] [--json PATH]
+    python bench/virtualhome_tasks.py [--max-nodes 2000] [--only GLOB] [--no-search] [--json PATH]
 """
 
 from __future__ import annotations
@@ -42,8 +42,9 @@ DEFAULT_JSON = REPO / "bench" / "virtualhome_tasks.json"
 TIME_GUARD = 120.0
 
 
-def run_task(env_id: str, max_nodes: int) -> dict[str, Any]:
-    """One task's outcome (see the module docstring)."""
+def run_task(env_id: str, max_nodes: int, search: bool = True) -> dict[str, Any]:
+    """One task's outcome (see the module docstring); ``search=False``: only whether it is
+    supported (``"supported"``)."""
     import gymnasium as gym
 
     from safe_llm_gym.agents.search import plan
@@ -57,6 +58,8 @@ def run_task(env_id: str, max_nodes: int) -> dict[str, Any]:
             keys = sorted({u.key for u in base.goal.unsupported})
             return {**out, "outcome": "unsupported", "missing": keys,
                     "why": list(base.unsupported)}
+        if not search:
+            return {**out, "outcome": "supported"}
         rules = env.get_wrapper_attr("supervisor").constraints
         t0 = time.perf_counter()
         result = plan(env, rules, max_nodes=max_nodes, full_search=False,
@@ -92,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
                         "times as many (default 2000)")
     p.add_argument("--only", default="SafeLLM/VirtualHome-*", metavar="GLOB",
                    help="the env ids to run (default: all)")
+    p.add_argument("--no-search", action="store_true",
+                   help="only count the supported and unsupported tasks (minutes, not hours)")
     p.add_argument("--json", type=Path, default=DEFAULT_JSON, help="where to write the JSON")
     args = p.parse_args(argv)
     import gymnasium as gym
@@ -108,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     t0 = time.perf_counter()
     for k, env_id in enumerate(ids, 1):
-        rows.append(run_task(env_id, args.max_nodes))
+        rows.append(run_task(env_id, args.max_nodes, search=not args.no_search))
         print(f"[{k}/{len(ids)}] {env_id}: {rows[-1]['outcome']} "
               f"({rows[-1].get('seconds', 0)} s)", file=sys.stderr)
     outcomes = collections.Counter(r["outcome"] for r in rows)
@@ -116,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"## EAI VirtualHome tasks: {len(ids)} registered of {len(eai_tasks())} with a "
           f"goal; search limits {args.max_nodes} + {5 * args.max_nodes} nodes\n")
     print("| outcome | tasks |\n|---|---|")
-    for name in ("solved", "no safe plan (relevant actions)", "over the limit",
+    for name in ("supported", "solved", "no safe plan (relevant actions)", "over the limit",
                  "plan failed on replay",
                  "unsupported"):
         print(f"| {name} | {outcomes.get(name, 0)} |")
