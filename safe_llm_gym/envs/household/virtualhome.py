@@ -13,8 +13,9 @@ Contents:
 * :func:`compare` -- runs one action sequence in both executors and lists every step where
   they disagree (executability, or a state AP), each tagged with the deliberate difference
   of :data:`DELIBERATE` that explains it, or ``""`` (an undocumented disagreement: a bug).
-* :class:`VirtualHomeMissing` -- the optional extra is not installed (an ``ImportError``
-  and an :class:`~safe_llm_gym.errors.InputError`).
+* :class:`VirtualHomeMissing` -- the optional extra is not installed: the same class as
+  :class:`~safe_llm_gym.catalog.eai.EAIMissing` (an ``ImportError`` and an
+  :class:`~safe_llm_gym.errors.InputError`), with the same install hint.
 * :func:`random_scene`, :func:`random_actions` -- the random material :func:`compare` is
   run on (defined in :mod:`.random_scenes`, exported here).
 
@@ -43,6 +44,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from safe_llm_gym.catalog.eai import INSTALL_HINT, EAIMissing, eai_root
 from safe_llm_gym.envs.household.executor import carries, transition, unmet_requirement
 from safe_llm_gym.envs.household.model import (
     CLEAN_BIT,
@@ -59,7 +61,6 @@ from safe_llm_gym.envs.household.model import (
 )
 from safe_llm_gym.envs.household.random_scenes import random_actions, random_scene
 from safe_llm_gym.envs.household.scene import Scene, State
-from safe_llm_gym.errors import InputError
 
 __all__ = [
     "DELIBERATE",
@@ -79,8 +80,8 @@ __all__ = [
 _EG = "virtualhome_eval.simulation.evolving_graph"
 
 
-class VirtualHomeMissing(InputError, ImportError):
-    """``eai-eval`` (VirtualHome's ``evolving_graph``) is not installed."""
+#: ``eai-eval`` is not installed: one error for the oracle and the EAI tasks alike
+VirtualHomeMissing = EAIMissing
 
 
 def _import(sub: str) -> Any:
@@ -88,8 +89,7 @@ def _import(sub: str) -> Any:
         return importlib.import_module(f"{_EG}.{sub}")
     except ImportError as err:
         raise VirtualHomeMissing(
-            f"VirtualHome's evolving_graph is not installed ({err}): "
-            'pip install "safe-llm-gym[virtualhome]" (it brings the PyPI package eai-eval)'
+            f"VirtualHome's evolving_graph is not installed ({err}): {INSTALL_HINT}"
         ) from None
 
 
@@ -101,8 +101,7 @@ def dataset_dir() -> Path:
     :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
     _import("utils")
-    root = Path(importlib.import_module("virtualhome_eval").__file__ or "").parent
-    return root / "dataset" / "programs_processed_precond_nograb_morepreconds"
+    return eai_root() / "dataset" / "programs_processed_precond_nograb_morepreconds"
 
 
 def program_pairs() -> list[tuple[Path, Path]]:
