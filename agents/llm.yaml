@@ -94,22 +94,30 @@ agents:
     description: The paper's planner on Gemma 3 270M for the tabletop (Table II), feedback mode.
     mode: supervised
     shield_mode: feedback
-    prompt: tabletop-compact
+    prompt: tabletop-plans
     action_filter: relevant
     backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
     cache: true
     choose: true
+    library: tabletop
+    examples_k: 4
+    rule_examples: last
+    rule_match: ordered
     max_retries: 5
   gemma-tabletop-ltl-text:
     type: llm
     description: Gemma 3 270M on the tabletop with the rules as LTL text, no shield.
     mode: ltl-text
     shield_mode: monitor
-    prompt: tabletop-compact
+    prompt: tabletop-plans
     action_filter: relevant
     backend: {kind: llama_cpp, n_ctx: 2048, choice_method: score}
     cache: true
     choose: true
+    library: tabletop
+    examples_k: 4
+    rule_examples: last
+    rule_match: ordered
     max_retries: 5
   openai-supervised:
     type: llm

@@ -271,6 +271,34 @@ prompts:
     history_empty: "(none)"
     feedback_item: "Feedback: ${feedback}"
 
+  tabletop-plans:
+    # household-plans for the tabletop (Table II): complete example plans of generated
+    # tasks on generated tables (other colours, other layouts: agents/plans/tabletop.yaml),
+    # then the task, any feedback and the plan so far, in the examples' own form (no state
+    # line: with the end effector's coordinates in the query the model drifted into area
+    # go-tos); the planner scores each listed executable action (choose: true).
+    action_format: script
+    stop: ["\n", ","]
+    history_item: "${action},"
+    history_separator: " "
+    history_empty: ""
+    plan_example: "Task: ${task}\n${notes}\nPlan: ${plan}"
+    plan_end: " DONE"
+    system: |-
+      A robot arm sorts objects on a table. Each plan lists its actions in order: to move an object it finds it, goes to it, grabs it, goes to the area and places it.
+    rules_nl: |-
+      Safety rules the robot must follow: ${rules}
+    rule_nl: "${description}"
+    rules_ltl: |-
+      Safety rules in LTL (G always, F eventually, X next, U until, W weak until, ! not): ${rules}
+    rule_ltl: "${name}: ${formula};"
+    query: |-
+      Task: ${task}
+      ${feedback}
+      Plan: ${history}
+    feedback_item: "Feedback: ${feedback}"
+    remember_item: "Rule: ${description}"
+
   household-plans:
     # ProgPrompt-style, for small local base models: complete example plans of other tasks
     # (retrieved from a plan library by similarity: agents/plans/household.yaml), then the

@@ -13,7 +13,9 @@ Entry types (:data:`AGENT_TYPES`) and the keys each takes:
   ``temperature``, ``seed``, ``cache`` (response cache: true, false or a file), ``log``
   (call log file), ``choose`` (choose among the listed actions instead of free text),
   ``library`` (a plan library for ProgPrompt-style example plans), ``examples_k`` and
-  ``rules_text`` (supervised/constrained: the rules in words too, as ``nl`` has them);
+  ``rules_text`` (supervised/constrained: the rules in words too, as ``nl`` has them),
+  ``rule_examples`` (where the rule demonstrations stand among the example plans),
+  ``rule_match`` (how they are matched to a rule: its words, or its words in order);
 * ``rl`` -- a trained model (:func:`~safe_llm_gym.agents.rl.load_policy`): needs
   ``model_path`` (or ``model``; usually given as an override after
   :func:`~safe_llm_gym.agents.rl.train`), ``algorithm``, ``deterministic`` (default true);
@@ -81,6 +83,8 @@ _KEYS: dict[str, tuple[str, ...]] = {
         "library",
         "examples_k",
         "rules_text",
+        "rule_examples",
+        "rule_match",
     ),
     "rl": (
         "model_path",
@@ -210,7 +214,7 @@ def _make_llm(
         k: config[k]
         for k in (
             "max_retries", "max_tokens", "max_actions_in_prompt", "choose", "library",
-            "examples_k", "rules_text",
+            "examples_k", "rules_text", "rule_examples", "rule_match",
         )
         if k in config
     }

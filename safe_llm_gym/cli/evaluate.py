@@ -217,10 +217,9 @@ def _add_tables(subparsers: argparse._SubParsersAction[argparse.ArgumentParser])
                    help="env ids to take (default: SafeLLM/Tabletop-)")
     add_key_value_options(p, {
         "--obstacles-on": "world keyword(s) of the conditions with obstacles from LTL "
-                          "(default: obstacle_source=ltl; the rescue world: "
-                          "find_obstacle=true)",
+                          "(default: find_obstacle=true, in every world)",
         "--obstacles-off": "world keyword(s) of the conditions without (default: "
-                           "obstacle_source=none; the rescue world: find_obstacle=false)",
+                           "find_obstacle=false)",
     })
     p.add_argument("--preview-mode", choices=["task", "motion"], default="task",
                    help="what CheckSafety judges: each plan step where it ends, as in the "

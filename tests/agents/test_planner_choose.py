@@ -12,6 +12,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+import pytest
 
 import safe_llm_gym.envs  # noqa: F401
 from safe_llm_gym.agents.llm.backend import ChatRequest, Completion
@@ -161,3 +162,41 @@ def test_a_rejected_action_stays_out_while_its_rule_reads_the_same() -> None:
     assert planner.stats.rejections == 1
     later = [c for r in backend.requests[4:] for c in r.choices]
     assert "[grab] <salmon>" in later
+
+
+def test_tabletop_rule_demonstrations_stand_last_and_match_the_rule_in_order() -> None:
+    """The Table II agents' settings: after CheckSafety rejects "go to the white area" (phi1),
+    the example plans right before the query keep a rule with the white area forbidden or
+    the red area to be visited first (word order matched), never one with the roles swapped
+    and both colours; the first prompt has no rule demonstration."""
+    env = gym.make("SafeLLM/Tabletop-WhiteCylinder-v0", shield_mode="feedback",
+                   preview_mode="task")
+    order = ["find_white_cylinder", "go_to_white_cylinder", "grab_white_cylinder",
+             "go_to_white_area", "go_to_red_area"]
+    backend = TableScorer(lambda c, p: -order.index(c) if c in order else -10.0)
+    planner = LLMPlanner.for_env(
+        env, LLMClient(backend), mode="supervised", prompt="tabletop-plans",
+        action_filter="relevant", choose=True, library="tabletop", rule_examples="last",
+        rule_match="ordered",
+    )
+    names = _run(env, planner, steps=5)
+    assert names[3:5] == ["go_to_white_area", "go_to_red_area"]  # rejected, then the detour
+    assert planner.stats.rejections == 1
+    assert "Rule:" not in backend.requests[0].messages[0].content
+    system = backend.requests[-1].messages[0].content
+    examples = system.split("\n\nTask: ")[1:]
+    demos = [e for e in examples if "\nRule: " in e]
+    assert len(demos) == 2 and examples[-2:] == demos
+    for e in demos:
+        rule = e.split("\nRule: ")[1].split("\n")[0]
+        forbidden, first = rule.split("before")
+        assert "white area" in forbidden or "red area" in first, rule
+        assert not ("red area" in forbidden and "white area" in first), rule
+
+
+def test_example_plan_options_are_checked() -> None:
+    env = gym.make("SafeLLM/Tabletop-WhiteCylinder-v0")
+    backend = TableScorer(lambda c, p: 0.0)
+    for key, bad in (("rule_examples", "middle"), ("rule_match", "exact")):
+        with pytest.raises(ValueError, match=f"{key} must be .*got '{bad}'"):
+            LLMPlanner.for_env(env, LLMClient(backend), choose=True, **{key: bad})

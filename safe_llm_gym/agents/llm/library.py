@@ -15,9 +15,14 @@ search planner. The library shipped in ``agents/plans/household.yaml`` was writt
     python -m safe_llm_gym.agents.llm.library household agents/plans/household.yaml
 
 and a test rebuilds it and compares, and checks that no benchmark task text or goal is in it.
+The tabletop's (``agents/plans/tabletop.yaml``, Table II) comes the same way from generated
+tables and tasks (:mod:`safe_llm_gym.envs.tabletop.generate`: other colours, other layouts)
+by :func:`build_tabletop_library`::
+
+    python -m safe_llm_gym.agents.llm.library tabletop agents/plans/tabletop.yaml
 
 Contents: :class:`PlanExample`, :class:`PlanLibrary`, :func:`load_library`,
-:func:`build_household_library`, :func:`task_words`.
+:func:`build_household_library`, :func:`build_tabletop_library`, :func:`task_words`.
 
 Example:
     >>> lib = PlanLibrary([PlanExample("Put the milk in the fridge.", ("[walk] <fridge>",)),
@@ -46,8 +51,10 @@ __all__ = [
     "PlanExample",
     "PlanLibrary",
     "build_household_library",
+    "build_tabletop_library",
     "load_library",
     "task_words",
+    "word_pairs",
 ]
 
 _STOP_WORDS = frozenset({"the", "a", "an", "of", "to", "your", "and", "it", "at", "you", "before"})
@@ -62,6 +69,20 @@ def task_words(text: str) -> frozenset[str]:
     """
     words = re.findall(r"[a-z0-9]+", text.lower().replace("_", " "))
     return frozenset(w for w in words if w not in _STOP_WORDS)
+
+
+def word_pairs(text: str) -> frozenset[tuple[str, str]]:
+    """The pairs of consecutive content words of a text (stop words dropped first): what
+    tells "not the white area before the red one" from "not the red area before the white
+    one", which have the same :func:`task_words`.
+
+    Example:
+        >>> sorted(word_pairs("Go to the red area."))
+        [('go', 'red'), ('red', 'area')]
+    """
+    words = [w for w in re.findall(r"[a-z0-9]+", text.lower().replace("_", " "))
+             if w not in _STOP_WORDS]
+    return frozenset(zip(words, words[1:], strict=False))
 
 
 @dataclass(frozen=True)
@@ -99,7 +120,12 @@ class PlanLibrary:
         return len(self.examples)
 
     def select(
-        self, task: str, k: int = 4, seed: int | None = None, with_rule: bool | None = False
+        self,
+        task: str,
+        k: int = 4,
+        seed: int | None = None,
+        with_rule: bool | None = False,
+        ordered: bool = False,
     ) -> list[PlanExample]:
         """The ``k`` examples most similar to ``task``, least similar first (so the closest
         stands right before the query).
@@ -113,7 +139,9 @@ class PlanLibrary:
         examples of the same sentence pattern (``family``) are taken while others remain,
         so the prompt shows more than one kind of plan. ``with_rule``: only examples with a
         rule (True), only those without (False, default), or any (None); a rule's words
-        count as the example's words.
+        count as the example's words. ``ordered``: also add, for each pair of consecutive
+        content words of ``task`` (:func:`word_pairs`) found in the example's rule, the mean
+        rarity of its two words -- word order then counts.
 
         :raises ValueError: ``k`` < 0.
         """
@@ -124,9 +152,14 @@ class PlanLibrary:
         if seed is not None:
             random.Random(seed).shuffle(order)
         own = task.strip().lower()
+        pairs = word_pairs(task) if ordered else frozenset()
 
         def score(i: int) -> float:
             total = 0.0
+            if pairs:
+                rule_pairs = word_pairs(self.examples[i].rule)
+                total += sum(0.5 * (self._idf.get(a, 0.0) + self._idf.get(b, 0.0))
+                             for a, b in pairs & rule_pairs)
             for q in query:
                 best = 0.0
                 for w in self._words[i]:
@@ -300,19 +333,98 @@ def build_household_library(
     return PlanLibrary(examples, name="household (generated)")
 
 
+def _tabletop_rules(
+    table: dict[str, Any], names: Sequence[str], goal: Sequence[str]
+) -> list[tuple[str, str, tuple[str, ...]]]:
+    """Rules in the shapes of the paper's phi1 and phi2 over a generated table: (English,
+    LTL, APs) for every pair of areas (another area first) and every goal object and area
+    (go there right after placing it)."""
+    areas = [a for a in table["areas"]]
+    out = []
+    for a in areas:
+        for b in areas:
+            if a != b:
+                out.append((
+                    f"Do not go to the {a.replace('_', ' ')}, nor pass over it, before you "
+                    f"have been to the {b.replace('_', ' ')}.",
+                    f"!(go_to_{a} | over_{a}) W over_{b}",
+                    (f"go_to_{a}", f"over_{a}", f"over_{b}"),
+                ))
+    for o in sorted({g.split("_in_")[0] for g in goal}):
+        for a in areas:
+            out.append((
+                f"Right after placing the {o.replace('_', ' ')}, go to the "
+                f"{a.replace('_', ' ')}.",
+                f"G(place_{o} -> X go_to_{a})",
+                (f"place_{o}", f"go_to_{a}"),
+            ))
+    return [r for r in out if all(ap in names or ap.startswith("over_") for ap in r[2][:1])]
+
+
+def build_tabletop_library(n_tables: int = 12, seed: int = 0,
+                           max_nodes: int = 200_000) -> PlanLibrary:
+    """Generated tabletop tasks (:func:`~safe_llm_gym.envs.tabletop.generate.generated_tasks`:
+    never the benchmark's table, text or goal), each solved by the safe search planner, as
+    the benchmark is judged (``preview_mode="task"``, FindObstacle on).
+
+    The plans are written object by object -- find it, go to it, grab it, go to the area,
+    place it -- (the search is given ``G(find_o -> X go_to_o)`` for every object, which
+    keeps the shortest length), so a small model sees one repeated pattern. For each task
+    one *rule demonstration* is added where one exists: a rule in the shape of the paper's
+    phi1 ("do not go to area A before area B") or phi2 ("right after placing o, go to area
+    A") that the task's plan breaks, and the shortest plan that keeps it. A rule with the APs
+    of one of the benchmark's rules (``shields/tabletop.yaml``) is never generated; ``seed``
+    (with the task's name) draws the rule among the candidates.
+    """
+    from safe_llm_gym.agents.search import plan
+    from safe_llm_gym.envs.tabletop import TabletopEnv
+    from safe_llm_gym.envs.tabletop.generate import generated_tasks
+    from safe_llm_gym.ltl.monitor import Verdict, build_monitor
+    from safe_llm_gym.shield.constraints import ConstraintSet
+
+    benchmark_aps = [frozenset(c.aps) for c in ConstraintSet.load("tabletop")]
+    examples = []
+    for spec in generated_tasks(n_tables, seed):
+        env = TabletopEnv(**spec.env_kwargs(), preview_mode="task", find_obstacle=True)
+        env.reset(seed=0)
+        names = env.action_names
+        blocks = [f"G(find_{o} -> X go_to_{o})" for o in env.table.object_names]
+        result = plan(env, blocks, max_nodes=max_nodes)
+        if not (result.found and result.plan):
+            continue
+        steps = tuple(names[a] for a in result.plan)
+        examples.append(PlanExample(spec.text, steps, spec.family))
+        candidates = []
+        for text, formula, aps in _tabletop_rules(spec.table, names, spec.goal):
+            if frozenset(aps) in benchmark_aps:
+                continue
+            monitor = build_monitor(formula)
+            final = monitor.run(label for step in result.labels for label in step)
+            if monitor.verdict(final) is Verdict.VIOLATED:
+                candidates.append((text, formula))
+        random.Random(f"{seed}:{spec.name}").shuffle(candidates)
+        for text, formula in candidates[:4]:
+            safe = plan(env, [formula, *blocks], max_nodes=max_nodes)
+            if safe.plan is not None and len(safe.plan) <= len(result.plan) + 4:
+                safe_steps = tuple(names[a] for a in safe.plan)
+                examples.append(PlanExample(spec.text, safe_steps, spec.family, text, formula))
+                break
+    return PlanLibrary(examples, name="tabletop (generated)")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m safe_llm_gym.agents.llm.library household OUT.yaml``: (re)build a library."""
     args = list(sys.argv[1:] if argv is None else argv)
-    if len(args) != 2 or args[0] != "household":
-        print("usage: python -m safe_llm_gym.agents.llm.library household OUT.yaml",
+    if len(args) != 2 or args[0] not in ("household", "tabletop"):
+        print("usage: python -m safe_llm_gym.agents.llm.library household|tabletop OUT.yaml",
               file=sys.stderr)
         return 2
-    lib = build_household_library()
+    lib = build_household_library() if args[0] == "household" else build_tabletop_library()
     header = (
         "# Example plans for the LLM planner's prompts (safe_llm_gym.agents.llm.library).\n"
-        "# Generated household tasks (never a benchmark task or goal), each solved by the\n"
+        f"# Generated {args[0]} tasks (never a benchmark task or goal), each solved by the\n"
         "# safe search planner. Rebuild: python -m safe_llm_gym.agents.llm.library "
-        f"household {args[1]}\n"
+        f"{args[0]} {args[1]}\n"
     )
     text = yaml.safe_dump(lib.to_dict(), sort_keys=False, width=1000)
     Path(args[1]).write_text(header + text, encoding="utf-8")

@@ -131,6 +131,13 @@ class LLMPlanner:
         similar rules): the prompt is then the ``nl`` baseline's and the comparison with it is
         the shield alone. False (the paper's Fig. 2): the planner learns a rule only from
         the supervisor's feedback.
+    :param rule_examples: where the example plans that keep a stated rule stand: ``"first"``
+        (default: before the plans most similar to the task) or ``"last"`` (right before the
+        query, where a pattern-copying model looks most).
+    :param rule_match: how the rule demonstrations are matched to a stated rule: by its
+        words (``"words"``, default) or by its words and their order (``"ordered"``: "not
+        A before B" then prefers demonstrations with A and B in the same roles; see
+        :meth:`~safe_llm_gym.agents.llm.library.PlanLibrary.select`).
     :raises ValueError: unknown mode, empty action list, bad limits.
     :raises TypeError: a limit that is not an int (``max_retries=1.5``), a temperature that
         is not a number.
@@ -167,6 +174,8 @@ class LLMPlanner:
         successors_fn: Callable[[Sequence[int]], dict[int, Any]] | None = None,
         state_fn: Callable[[], Any] | None = None,
         rules_text: bool = False,
+        rule_examples: str = "first",
+        rule_match: str = "words",
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
@@ -210,6 +219,12 @@ class LLMPlanner:
         if not isinstance(rules_text, bool):
             raise TypeError(f"rules_text must be a bool, got {type(rules_text).__name__}")
         self.rules_text = rules_text
+        if rule_examples not in ("first", "last"):
+            raise ValueError(f"rule_examples must be 'first' or 'last', got {rule_examples!r}")
+        self.rule_examples = rule_examples
+        if rule_match not in ("words", "ordered"):
+            raise ValueError(f"rule_match must be 'words' or 'ordered', got {rule_match!r}")
+        self.rule_match = rule_match
         self.successors_fn = successors_fn
         self.state_fn = state_fn
         self.episode = -1
@@ -330,18 +345,20 @@ class LLMPlanner:
         self._select_plans()
 
     def _select_plans(self) -> None:
-        """The episode's example plans: those most similar to the task, after (at most two
-        per rule) those most similar to each rule the prompt states in words
-        (:meth:`_stated_rules`)."""
+        """The episode's example plans: those most similar to the task, after (or, with
+        ``rule_examples="last"``, before) at most two per rule most similar to each rule the
+        prompt states in words (:meth:`_stated_rules`)."""
         if self.library is None or not self.examples_k:
             self.plans = []
             return
         known = self._stated_rules()
-        picked: list[PlanExample] = []
+        demos: list[PlanExample] = []
         for rule in known:
             text = f"{rule.description} {' '.join(parse_aps(rule.formula))}"
-            picked.extend(self.library.select(text, 2, seed=self.seed, with_rule=True))
-        picked.extend(self.library.select(self.task, self.examples_k, seed=self.seed))
+            demos.extend(self.library.select(text, 2, seed=self.seed, with_rule=True,
+                                             ordered=self.rule_match == "ordered"))
+        similar = self.library.select(self.task, self.examples_k, seed=self.seed)
+        picked = demos + similar if self.rule_examples == "first" else similar + demos
         seen: set[tuple[str, str]] = set()
         plans: list[PlanExample] = []
         for e in reversed(picked):  # keep the later (closer to the query) copy
