@@ -60,6 +60,10 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
 * ``grab_neighbour`` -- VirtualHome's ``[grab]`` of a thing lying on nothing (a chair, a mat)
   makes the character close to one object it was next to, the first of a Python set of
   node ids; ours makes it close to the grabbed thing only.
+* ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
+  character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
+  thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,
+  what one faced).
 * ``nesting_cycle`` -- VirtualHome lets one put a plate on a tray that lies on that plate;
   ours refuses to put an object on or in something that lies on or in it.
 
@@ -84,7 +88,10 @@ AP vocabulary (``HouseholdEnv(...).propositions``): one event AP per grounded ac
 ``putin_salmon_microwave``, ``standup``), and the state APs ``in_<room>``, ``sitting``,
 ``sitting_on_<seat>``, ``holding_<o>``, ``near_<o>``, ``<o>_open``/``<o>_closed``,
 ``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``, ``<o>_plugged_in``/``<o>_plugged_out``
-(graph scenes), ``<o>_inside_<container>``, ``<o>_on_<surface>``.
+(graph scenes), ``<o>_inside_<container>``, ``<o>_on_<surface>``; in scenes with
+VirtualHome's verbs (graph scenes, ``verbs: all``) also ``lying``, ``lying_on_<o>``,
+``facing_<o>`` and ``wearing_<o>`` (VirtualHome's ``LYING`` state, its character's ``ON``
+and ``FACING`` edges, clothes ``ON`` it), and placements on or in any container or surface.
 
 Example:
     >>> env = HouseholdEnv(task="WatchTV")

@@ -198,9 +198,9 @@ class EAITaskEnv(HouseholdEnv):
         The goal's last stage must still come true, so its cheapest alternative bounds the
         plan from below: every action adds at most one of its missing ``holding_<o>`` (one
         grab), ``<o>_<state>`` (one switch, open, close or wash) or ``<o>_on|inside_<p>``
-        (one put) APs, and one walk or sit may bring every missing ``in_``/``near_``/
-        ``sitting`` AP at once (counted once); a missing event takes one action, which may
-        be one of those. 0 at the goal.
+        (one put) APs, and one walk, sit, lie or turn may bring every missing ``in_``/
+        ``near_``/``sitting``/``lying``/``facing_`` AP at once (counted once); a missing
+        event takes one action, which may be one of those. 0 at the goal.
         """
         state, _, g = cast(EAINode, node)
         if self._monitor.verdict(g) is Verdict.SATISFIED:
@@ -211,7 +211,7 @@ class EAITaskEnv(HouseholdEnv):
             for a, fn in aps:
                 if fn(state):
                     continue
-                if a.startswith(("in_", "near_", "sitting")):
+                if a.startswith(("in_", "near_", "sitting", "lying", "facing_")):
                     moves = 1
                 else:
                     units += 1

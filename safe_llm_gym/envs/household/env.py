@@ -455,6 +455,8 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
                             todo.extend(alt)
         if any("sitting" in ap for ap in seen_aps):
             relevant.update(o.index for o in scene.objects if o.has("SITTABLE"))
+        if "lying" in seen_aps:  # (graph scenes' AP) what one may lie on
+            relevant.update(o.index for o in scene.objects if o.has("LIEABLE"))
         relevant.update(
             o.index for o in scene.objects if o.has("SITTABLE") and o.facing in relevant
         )

@@ -29,7 +29,9 @@ switchoff   HAS_SWITCH, near, on
 putin       holding the object, the container near, CONTAINERS, open if CAN_OPEN
 putback     holding the object, the surface near, SURFACES
 sit         SITTABLE, near, not sitting, fewer things on it than its
-            :data:`SEAT_CAPACITY`; one then faces what the seat faces
+            :data:`SEAT_CAPACITY`; one then faces what the seat faces (in
+            scenes with VirtualHome's verbs, a seat that faces nothing leaves
+            one facing what one faced)
 standup     sitting
 lookat      facing the object, or facing a seat that faces it
 turnto      always (one then faces the object)
@@ -487,7 +489,10 @@ def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, scene.objects[x].facing, x, rh, lh, parents, flags)
+    facing = scene.objects[x].facing
+    if facing < 0 and scene.vh_aps:  # VirtualHome's [sit] keeps what one faced (graphs)
+        facing = _facing
+    return (room, close, facing, x, rh, lh, parents, flags)
 
 
 def _turnto(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:

@@ -33,7 +33,11 @@ Model (after VirtualHome's symbolic executor, ``evolving_graph/execution.py``):
 State APs (docs/design.md §3): ``in_<room>``, ``sitting``, ``sitting_on_<o>``, ``holding_<o>``,
 ``near_<o>``, ``<o>_open``/``<o>_closed``, ``<o>_on``/``<o>_off``, ``<o>_clean``/``<o>_dirty``,
 ``<o>_plugged_in``/``<o>_plugged_out``,
-``<o>_inside_<container>``, ``<o>_on_<surface>``.
+``<o>_inside_<container>``, ``<o>_on_<surface>``; in scenes with VirtualHome's verbs (graph
+scenes, ``verbs: all``) also ``lying``, ``lying_on_<o>`` (``LIEABLE`` objects),
+``facing_<o>`` (what one turned to, or what one's seat faces: VirtualHome's ``FACING`` edge),
+``wearing_<o>`` (``CLOTHES``), and ``<g>_inside_<o>``/``<g>_on_<o>`` for every container and
+surface (their ``[putin]``/``[putback]`` take either) and water poured into a recipient.
 
 Example:
     >>> scene = Scene.from_dict({"rooms": ["kitchen"], "objects": [
@@ -61,6 +65,8 @@ from safe_llm_gym.envs.household.model import (
     SceneError,
     SceneObject,
     State,
+    is_lying,
+    lying_on,
 )
 from safe_llm_gym.envs.household.scene_loader import (
     check_requires,
@@ -105,6 +111,10 @@ def _field_is(i: int, value: int) -> Callable[[State], bool]:
 
 def _sitting(s: State) -> bool:
     return s[3] >= 0
+
+
+def _lying(s: State) -> bool:
+    return is_lying(s[3])
 
 
 def _holds(g: int) -> Callable[[State], bool]:
@@ -297,6 +307,29 @@ class Scene:
         aps += self.sit_ap.values()
         self.hold_ap = {g: f"holding_{objs[g].name}" for g in self.grabbables}
         aps += self.hold_ap.values()
+        from safe_llm_gym.envs.household.actions import CORE_VERBS  # actions imports this
+
+        #: whether the scene grounds VirtualHome's further verbs (graph scenes, ``verbs:
+        #: all``): only then the APs ``lying``, ``lying_on_<o>`` (LIEABLE), ``facing_<o>``
+        #: (what one turned to or one's seat faces), ``wearing_<o>`` (CLOTHES) and the
+        #: placements only those verbs make, so the benchmark's YAML scene keeps its vocabulary
+        self.vh_aps = self.verbs is not None and not self.verbs <= set(CORE_VERBS)
+        self.lie_ap: dict[int, str] = {}
+        self.facing_ap: dict[int, str] = {}
+        self.wear_ap: dict[int, str] = {}
+        if self.vh_aps:
+            aps.append("lying")
+            self.lie_ap = {o.index: f"lying_on_{o.name}" for o in objs if o.has("LIEABLE")}
+            self.facing_ap = {
+                o.index: f"facing_{o.name}"
+                for o in objs
+                if not o.is_room and not o.has("BODY_PART")
+            }
+            self.wear_ap = {g: f"wearing_{objs[g].name}" for g in self.grabbables
+                            if objs[g].has("CLOTHES")}
+            aps += self.lie_ap.values()
+            aps += self.facing_ap.values()
+            aps += self.wear_ap.values()
         self.near_ap = {
             o.index: f"near_{o.name}" for o in objs if not o.is_room and not o.has("BODY_PART")
         }
@@ -319,13 +352,30 @@ class Scene:
             aps += [a, b]
         self.containers = tuple(o.index for o in objs if o.has("CONTAINERS"))
         self.surfaces = tuple(o.index for o in objs if o.has("SURFACES"))
-        # placement APs: rel_ap[slot][code] -> AP
+        # placement APs: rel_ap[slot][code] -> AP; with VirtualHome's verbs, [putin] and
+        # [putback] take any container or surface (as VirtualHome's do), and water poured
+        # into a recipient (or the hands) is inside it: those placements have APs too
         self.rel_ap: list[dict[int, str]] = []
+        hosts = sorted(set(self.containers) | set(self.surfaces))
+        into = self.containers if not self.vh_aps else hosts
+        onto = self.surfaces if not self.vh_aps else hosts
+        poured: list[int] = []
+        if self.vh_aps:
+            from safe_llm_gym.envs.household.executor import POUR_TARGETS  # imports this
+
+            poured = [
+                o.index
+                for o in objs
+                if not o.is_room and (o.has("RECIPIENT") or o.class_name in POUR_TARGETS)
+            ]
         for g in self.grabbables:
             d: dict[int, str] = {}
-            for c in self.containers:
+            for c in into:
                 d[c * 2 + INSIDE] = f"{objs[g].name}_inside_{objs[c].name}"
-            for s in self.surfaces:
+            if objs[g].class_name == "water":
+                for c in poured:
+                    d[c * 2 + INSIDE] = f"{objs[g].name}_inside_{objs[c].name}"
+            for s in onto:
                 d[s * 2 + ON] = f"{objs[g].name}_on_{objs[s].name}"
             self.rel_ap.append(d)
             aps += d.values()
@@ -450,12 +500,23 @@ class Scene:
 
     def facts(self, state: State) -> frozenset[str]:
         """The state APs true in ``state`` (the state part of a label)."""
-        room, close, _facing, sit_on, rh, lh, parents, flags = state
+        room, close, facing, sit_on, rh, lh, parents, flags = state
         out = [self.room_ap[room]]
         if sit_on >= 0:
             out.append("sitting")
             if sit_on in self.sit_ap:
                 out.append(self.sit_ap[sit_on])
+        if self.vh_aps:
+            if is_lying(sit_on):
+                out.append("lying")
+                lie = self.lie_ap.get(lying_on(sit_on))
+                if lie is not None:
+                    out.append(lie)
+            if facing in self.facing_ap:
+                out.append(self.facing_ap[facing])
+            stride = model.FLAG_STRIDE
+            out.extend(ap for g, ap in self.wear_ap.items()
+                       if flags >> (stride * g + model.WORN_BIT) & 1)
         hold = self.hold_ap
         near_ap = self.near_ap
         if rh >= 0:
@@ -508,6 +569,14 @@ class Scene:
             ev[ap] = _field_is(3, x)
         for g, ap in self.hold_ap.items():
             ev[ap] = _holds(g)
+        if self.vh_aps:
+            ev["lying"] = _lying
+            for x, ap in self.lie_ap.items():
+                ev[ap] = _field_is(3, lying_on(x))
+            for x, ap in self.facing_ap.items():
+                ev[ap] = _field_is(2, x)
+            for x, ap in self.wear_ap.items():
+                ev[ap] = _bit_is(model.FLAG_STRIDE * x + model.WORN_BIT, True)
         for o, ap in self.near_ap.items():
             ev[ap] = functools.partial(_near, self, o)
         for bit, a, b in self.flag_aps:

@@ -355,8 +355,9 @@ class EvolvingGraph:
 
     def facts(self) -> frozenset[str]:
         """Our state APs read off VirtualHome's current graph (the same vocabulary as
-        :meth:`Scene.facts`): the character's room, seat, hands, what is near (VirtualHome's
-        own closeness test), open/on/clean states, and where each grabbable is."""
+        :meth:`Scene.facts`): the character's room, seat, pose and what it faces (scenes
+        with VirtualHome's verbs), hands, what is near (VirtualHome's own closeness test),
+        open/on/clean states, and where each grabbable is."""
         env, exe, scene, st = self._env, self._exe, self.scene, self.state
         rel = env.Relation
         objs = scene.objects
@@ -373,6 +374,21 @@ class EvolvingGraph:
                 i = self._index.get(n.id)
                 if i is not None and i in scene.sit_ap:
                     out.append(scene.sit_ap[i])
+        if scene.vh_aps:  # lying (on what it is ON) and what it FACES
+            if env.State.LYING in char.states:
+                out.append("lying")
+                for n in st.get_nodes_from(char, rel.ON):
+                    i = self._index.get(n.id)
+                    if i is not None and i in scene.lie_ap:
+                        out.append(scene.lie_ap[i])
+            for n in st.get_nodes_from(char, rel.FACING):
+                i = self._index.get(n.id)
+                if i is not None and i in scene.facing_ap:
+                    out.append(scene.facing_ap[i])
+            for g, ap in scene.wear_ap.items():  # clothes put on: ON the character
+                on = st.get_nodes_from(st.get_node(objs[g].id), rel.ON)
+                if any(n.id == self._cid for n in on):
+                    out.append(ap)
         for r in (rel.HOLDS_RH, rel.HOLDS_LH):
             for n in st.get_nodes_from(char, r):
                 i = self._index.get(n.id)
@@ -479,6 +495,12 @@ DELIBERATE: dict[str, str] = {
         "character adds (the grabbed thing's first CLOSE neighbour is the character), until "
         "the next [walk]; ours finds worn clothes near only from [puton] to the next [walk]"
     ),
+    "facing_one": (
+        "VirtualHome's [sit] adds the seat's FACING targets to what the character already "
+        "faces (only [walk], [find] and [turnto] drop them), and a seat carried on a [walk] "
+        "loses its own FACING edges; ours faces one thing at a time: the seat's first "
+        "LOOKABLE target as the scene was read (or, where it faces nothing, what one faced)"
+    ),
     "nesting_cycle": (
         "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
         "to put an object on or into something that lies on or in it"
@@ -521,8 +543,12 @@ def _explain(
         return "pour_held"
     if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
         return "nesting_cycle"
-    seats = frozenset(scene.sit_ap.values())
-    if stale_seats and verb in ("sit", "lie") and (diff <= seats or (ours and not theirs)):
+    facing = frozenset(scene.facing_ap.values()) if verb == "sit" else frozenset()
+    if facing and ours and theirs and diff and diff <= facing:
+        return "facing_one"
+    seats = frozenset(scene.sit_ap.values()) | frozenset(scene.lie_ap.values())
+    # (a [sit] that differs in a stale seat and in what one faces is tagged stale_seat)
+    if stale_seats and verb in ("sit", "lie") and (diff - facing <= seats or (ours and not theirs)):
         return "stale_seat"
     return ""
 
@@ -558,7 +584,8 @@ def compare(
     out: list[Disagreement] = []
     n = 0
     for n, (verb, args) in enumerate(actions, start=1):
-        stale = oracle.seats() - {s[3]}  # lying on a bed: stale once one sits up
+        # lying on a bed: stale once one sits up; the seat one sits on, once one lies down
+        stale = oracle.seats() - ({s[3]} if verb != "lie" else set())
         held = args and args[0] in (s[4], s[5])
         remembered = bool(args) and not held and oracle.remembers_grab(args[0])
         prev = oracle.state
