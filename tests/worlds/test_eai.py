@@ -101,6 +101,63 @@ def test_the_search_planner_solves_a_task_under_the_shield_and_virtualhome_agree
         assert cond["state"] in {s.name for s in node.states}
 
 
+def _holds_in_virtualhome(vh: object, cond: dict[str, object]) -> bool:
+    """One of EAI's ``vh_goal`` conditions (a node state, or an edge) on VirtualHome's graph."""
+    st = vh.state  # type: ignore[attr-defined]
+    if "state" in cond:
+        return cond["state"] in {s.name for s in st.get_node(cond["id"]).states}
+    rel = vh._env.Relation[cond["relation_type"]]  # type: ignore[attr-defined]
+    return any(n.id == cond["to_id"] for n in st.get_nodes_from(st.get_node(cond["from_id"]), rel))
+
+
+@pytest.mark.parametrize(
+    "task, verb",
+    [
+        ("GoToToilet_158_1", "turnto"),  # FACING(character, toilet): our facing_toilet
+        ("RelaxOnSofa_204_2", "lie"),  # LYING(character) and ONTOP(character, couch)
+        ("ListenToMusic_415_1", "puton"),  # ONTOP(headset, character): wearing_headset
+    ],
+)
+def test_facing_lying_and_worn_goals_are_solved_and_virtualhome_agrees(task: str,
+                                                                       verb: str) -> None:
+    from safe_llm_gym.envs.household.graph import read_env_graph
+    from safe_llm_gym.envs.household.virtualhome import EvolvingGraph
+
+    env = gym.make(f"{PREFIX}{task}-v0", shield_mode="monitor", info_text=False)
+    env.reset(seed=0)
+    base = env.unwrapped
+    assert base.unsupported == ()
+    # deterministic limits (no time limit): weighted A*, the actions the goal and rules name
+    result = plan(env, env.get_wrapper_attr("supervisor").constraints, full_search=False,
+                  max_nodes=20_000, weight=2.0)
+    assert result.plan is not None
+    info: dict[str, object] = {}
+    costs = 0.0
+    for a in result.plan:
+        info = env.step(a)[4]
+        costs += float(info["cost"])  # type: ignore[arg-type]
+    assert info["success"] and costs == 0
+    assert verb in {base.world.actions[a].verb for a in result.plan}
+    # the plan from EAI's own initial graph, in VirtualHome's executor, meets EAI's goal
+    vh = EvolvingGraph(base.scene)
+    vh.load_graph(read_env_graph(base.eai_task.graph_path))
+    for a in result.plan:
+        ga = base.world.actions[a]
+        assert vh.step(ga.verb, ga.args), result.names
+    for cond in base.eai_task.vh_goal["goal"]:
+        assert _holds_in_virtualhome(vh, cond), cond
+
+
+def test_the_new_aps_are_graph_scene_only() -> None:
+    from safe_llm_gym.envs.household import load_world
+
+    yaml_aps = load_world().scene.state_aps
+    assert not any(a == "lying" or a.startswith(("facing_", "lying_on_", "wearing_"))
+                   for a in yaml_aps)
+    graph_aps = EAITaskEnv("GoToToilet_158_1").scene.state_aps
+    assert {"lying", "facing_toilet", "lying_on_bed"} <= set(graph_aps)
+
+
 def test_a_rule_masks_walking_away_from_the_open_freezer() -> None:
     env = gym.make(LIGHT, shield_mode="mask")
     env.reset(seed=0)
@@ -113,11 +170,37 @@ def test_a_rule_masks_walking_away_from_the_open_freezer() -> None:
     assert mask[base.action_index("[close] <freezer>")]
 
 
-def test_an_unsupported_task_is_made_says_why_and_the_planner_stops_at_once() -> None:
-    # "listen to music": the headset ON the character, i.e. worn; our labels say no such thing
-    env = gym.make(f"{PREFIX}ListenToMusic_415_1-v0", shield_mode="monitor")
+@pytest.mark.slow
+def test_every_task_is_supported() -> None:
+    # every goal compiles (338 scenes: a minute and a half; bench/virtualhome_tasks.py
+    # --no-search counts them too)
+    unsupported = {}
+    for t in eai.eai_tasks():
+        env = EAITaskEnv(t.name, info_text=False)
+        if env.unsupported:
+            unsupported[t.name] = env.unsupported
+    assert unsupported == {}
+
+
+def test_an_unsupported_goal_is_made_says_why_and_the_planner_stops_at_once(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # no EAI task is unsupported any more: a goal naming a state the household lacks (a
+    # made-up FROZEN) stands in for one
+    import dataclasses
+
+    from safe_llm_gym.envs.household import eai as eai_env
+
+    tasks = tuple(
+        dataclasses.replace(t, tl_goal="FROZEN(floor_lamp.1000)")
+        if t.name == "TurnOnLight_11_1" else t
+        for t in eai.eai_tasks()
+    )
+    monkeypatch.setattr(eai_env, "eai_tasks", lambda: tasks)
+    env = EAITaskEnv("TurnOnLight_11_1")
     _, info = env.reset(seed=0)
-    assert any(u.startswith("ONTOP(headset.1000, character.65)") for u in info["unsupported"])
+    assert info["unsupported"] and info["unsupported"][0].startswith("FROZEN(floor_lamp.1000)")
+    assert not info["success"]
     result = plan(env, "virtualhome", max_nodes=100)
     assert result.plan is None and result.exhaustive and result.expanded <= 2
 
