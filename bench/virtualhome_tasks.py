@@ -19,6 +19,11 @@ The limit is a node count, not a time, so the counts do not depend on the machin
 Prints Markdown and writes JSON to ``bench/virtualhome_tasks.json`` (git-ignored) or
 ``--json PATH``. Needs ``eai-eval`` (``pip install --no-deps eai-eval==1.0.5``).
 
+Measured (README, worlds table): ``--no-search`` at commit ``dacae14`` (graph scenes'
+``lying``/``facing_``/``wearing_`` and further placement APs): 338 supported, 0 unsupported
+(before it, 258 and 80); ``--max-nodes 1000`` last ran before those APs (commit ``f6a3c32``:
+209 solved, 5 no safe plan, 44 over the limit, 80 unsupported).
+
 Usage::
 
     python bench/virtualhome_tasks.py [--max-nodes 2000] [--only GLOB] [--no-search] [--json PATH]

@@ -17,11 +17,13 @@ search protocols), with these differences:
   the compiled one;
 * the initial state is read by the goal too (EAI's trajectories begin with it), so a task
   whose goal already holds at ``reset`` has ``info["success"]`` true at once;
-* a task whose goal names a state or verb our household lacks (``PLUGGED_IN``, ``TOUCH``,
-  ...) is still made (so a glob of every id can be evaluated): its
-  ``unsupported`` lists what is missing (also in ``info["unsupported"]``), its goal is
-  ``false``, and the search model offers no successors, so the search planner gives up at
-  once (its "no plan" is then about our model, not about the task).
+* a task whose goal names a state or verb our household lacks would still be made (so a
+  glob of every id can be evaluated; none of EAI's 338 is such a task since graph scenes
+  have the ``lying``/``facing_``/``wearing_`` APs): its ``unsupported`` lists what is
+  missing (also in ``info["unsupported"]``), its goal is ``false``, and the search model
+  offers no successors, so the search planner gives up at once (its "no plan" is then about
+  our model, not about the task); ``safe-llm-gym eval`` scores such an episode as not a
+  success (and, as any episode that violated no rule, safe).
 
 The data is read from the installed ``eai-eval`` (never downloaded); without it
 :class:`~safe_llm_gym.catalog.eai.EAIMissing` says how to install it.

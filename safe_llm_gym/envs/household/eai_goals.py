@@ -35,11 +35,15 @@ Predicates and our APs (``o``, ``p`` object names of the scene, found by Virtual
 p)`` -> ``sitting_on_p`` or ``lying_on_p``; ``INSIDE(o, p)`` -> ``o_inside_p``,
 ``INSIDE(character, room)`` -> ``in_room``; ``HOLDS_RH``/``HOLDS_LH(character, o)`` ->
 ``holding_o`` (either hand: our state does not tell the hands apart in APs);
-``NEXT_TO(character, o)`` -> ``near_o``; ``FACING(character, o)`` -> ``facing_o``; any other
+``NEXT_TO(character, o)`` -> ``near_o``; ``FACING(character, o)`` -> ``facing_o``;
+``ONTOP(o, character)`` (clothes put on) -> ``wearing_o``; any other
 name is an action: ``VERB(o)`` -> the event ``verb_o``, ``VERB(x)`` with ``x`` bound by
 ``exists`` -> any event of that verb (EAI's ``RINSE``/``SCRUB`` are our ``wash``).
 Whatever has no AP in the scene's vocabulary is :class:`Unsupported` (a ``PLUGGED_IN`` where
 the executor has no plugs, a verb it lacks); a disjunction keeps its supported alternatives.
+(``lying``, ``lying_on_p``, ``facing_o``, ``wearing_o`` and the placements on or in any
+container or surface are APs of graph scenes: every EAI task's goal compiles, ``python
+bench/virtualhome_tasks.py --no-search``.)
 
 Example:
     >>> goal = compile_goal(parse_goal("(SWITCHON(tv.1) then ON(tv.1))"),
