@@ -129,6 +129,12 @@ def test_each_deliberate_difference_happens_and_is_named():
         "grab_neighbour": vh.compare(
             *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
         )[1],
+        # (verbs: all, so the facing_ APs exist) VirtualHome faces the lamp and the TV
+        "facing_one": run(
+            Scene.from_dict({**SMALL, "verbs": "all", "objects": [
+                *SMALL["objects"], {"name": "lamp", "room": "livingroom", "properties": []}]}),
+            ["[walk] <sofa>", "[turnto] <lamp>", "[sit] <sofa>"],
+        ),
     }
     assert set(seen) == set(vh.DELIBERATE)
     for name, dis in seen.items():
