@@ -261,9 +261,21 @@ def test_replayed_programs_end_in_the_datasets_final_graph():
             continue
         recorded = vh.EvolvingGraph(env.scene)
         recorded.load_graph(graphs["final_graph"])
-        theirs = {a for a in recorded.facts() if not a.startswith("near_")}
+        # pour_held: VirtualHome files what is poured inside the recipient (dish soap
+        # inside the plate), ours keeps it in the hand
+        poured = set()
+        for line in prog.lines:
+            if line.lower().startswith("[pour]"):
+                ga = env.world.actions[env.action_index(vh.vh_line(line))]
+                x, r = (env.scene.objects[i].name for i in ga.args)
+                poured.add(f"{x}_inside_{r}")
+        theirs = {a for a in recorded.facts() if not a.startswith("near_")} - poured
         ours = {a for a in env.facts if not a.startswith("near_")}
-        assert ours == theirs, (prog.title, sorted(ours ^ theirs))
+        # facing_one: after [turnto] <couch>, [sit] <couch> VirtualHome faces the couch and
+        # what the couch faces, ours the latter only
+        faced = {a for a in theirs if a.startswith("facing_")}
+        assert {a for a in ours if a.startswith("facing_")} <= faced, prog.title
+        assert ours - faced == theirs - faced, (prog.title, sorted((ours ^ theirs) - faced))
         checked += 1
     assert checked >= 5
 
