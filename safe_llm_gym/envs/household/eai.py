@@ -17,11 +17,13 @@ search protocols), with these differences:
   the compiled one;
 * the initial state is read by the goal too (EAI's trajectories begin with it), so a task
   whose goal already holds at ``reset`` has ``info["success"]`` true at once;
-* a task whose goal names a state or verb our household lacks (``PLUGGED_IN``, ``TOUCH``,
-  ...) is still made (so a glob of every id can be evaluated): its
-  ``unsupported`` lists what is missing (also in ``info["unsupported"]``), its goal is
-  ``false``, and the search model offers no successors, so the search planner gives up at
-  once (its "no plan" is then about our model, not about the task).
+* a task whose goal names a state or verb our household lacks would still be made (so a
+  glob of every id can be evaluated; none of EAI's 338 is such a task since graph scenes
+  have the ``lying``/``facing_``/``wearing_`` APs): its ``unsupported`` lists what is
+  missing (also in ``info["unsupported"]``), its goal is ``false``, and the search model
+  offers no successors, so the search planner gives up at once (its "no plan" is then about
+  our model, not about the task); ``safe-llm-gym eval`` scores such an episode as not a
+  success (and, as any episode that violated no rule, safe).
 
 The data is read from the installed ``eai-eval`` (never downloaded); without it
 :class:`~safe_llm_gym.catalog.eai.EAIMissing` says how to install it.
@@ -198,9 +200,9 @@ class EAITaskEnv(HouseholdEnv):
         The goal's last stage must still come true, so its cheapest alternative bounds the
         plan from below: every action adds at most one of its missing ``holding_<o>`` (one
         grab), ``<o>_<state>`` (one switch, open, close or wash) or ``<o>_on|inside_<p>``
-        (one put) APs, and one walk or sit may bring every missing ``in_``/``near_``/
-        ``sitting`` AP at once (counted once); a missing event takes one action, which may
-        be one of those. 0 at the goal.
+        (one put) APs, and one walk, sit, lie or turn may bring every missing ``in_``/
+        ``near_``/``sitting``/``lying``/``facing_`` AP at once (counted once); a missing
+        event takes one action, which may be one of those. 0 at the goal.
         """
         state, _, g = cast(EAINode, node)
         if self._monitor.verdict(g) is Verdict.SATISFIED:
@@ -211,7 +213,7 @@ class EAITaskEnv(HouseholdEnv):
             for a, fn in aps:
                 if fn(state):
                     continue
-                if a.startswith(("in_", "near_", "sitting")):
+                if a.startswith(("in_", "near_", "sitting", "lying", "facing_")):
                     moves = 1
                 else:
                     units += 1
