@@ -142,9 +142,10 @@ def ground_actions(scene: Scene, verbs: Iterable[str] | None = None) -> tuple[Gr
     objects, ``putin`` into CONTAINERS, ``plugin`` of HAS_PLUG objects, ...);
     preconditions are checked by :func:`~.executor.transition`. Where verbs beyond
     :data:`CORE_VERBS` are grounded (VirtualHome graph scenes), so is what VirtualHome's
-    executor allows beyond the types: ``putback`` onto containers, ``putin`` into
-    surfaces, ``find``, ``touch``, ``wipe``, ... of body parts. (VirtualHome puts anything
-    on anything, a bookmark on a book; ours puts on and in surfaces and containers only.)
+    executor allows beyond the types: ``putback`` onto containers and onto other grabbables
+    (a bookmark on a book, as VirtualHome's programs do), ``putin`` into surfaces, ``find``,
+    ``touch``, ``wipe``, ... of body parts. (VirtualHome puts anything on anything; ours
+    puts on surfaces, containers and grabbables, and in surfaces and containers.)
 
     Example:
         >>> from safe_llm_gym.envs.household import load_world
@@ -169,7 +170,7 @@ def ground_actions(scene: Scene, verbs: Iterable[str] | None = None) -> tuple[Gr
     for verb in ("switchon", "switchoff"):
         out += [(verb, (o.index,)) for o in things if o.has("HAS_SWITCH")]
     into = hosts if vh else scene.containers
-    onto = hosts if vh else scene.surfaces
+    onto = sorted(set(hosts) | set(scene.grabbables)) if vh else scene.surfaces
     out += [("putin", (g.index, c)) for g in grabs for c in into if c != g.index]
     out += [("putback", (g.index, s)) for g in grabs for s in onto if s != g.index]
     out += [("sit", (o.index,)) for o in things if o.has("SITTABLE")]

@@ -165,7 +165,7 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
     also_placed = [also.get(g.index[i], []) for i in order if i in g.grab]
     statics = {i for i in g.things if i not in g.grab and i not in g.body}
     proximity: list[list[int]] = [[] for _ in range(n)]
-    for i in statics | g.grab:
+    for i in statics | g.grab | g.body:  # body parts too: hair lying on the couch
         for t in g.targets(i, "CLOSE"):
             if (t in statics or t in g.grab) and t != i:
                 proximity[g.index[i]].append(g.index[t])

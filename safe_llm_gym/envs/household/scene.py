@@ -193,6 +193,13 @@ class Scene:
         #: the objects next to which each object is (the reverse of :attr:`proximity`)
         self.next_to_it: tuple[frozenset[int], ...] = tuple(frozenset(r) for r in rev)
         self._prox = any(self.proximity)
+        #: what the body parts are next to (a VirtualHome graph's hair CLOSE to the couch it
+        #: lies on): near while the character is close to anything, as VirtualHome's [walk]
+        #: to an object makes the character close to its body parts (and one to a room, to
+        #: none of them)
+        self.body_neighbours: frozenset[int] = frozenset().union(
+            *(self.proximity[b] for b in self.body_parts)
+        )
         #: how many static objects stand on each object
         self.static_on_count: tuple[int, ...] = tuple(
             sum(1 for k in kids[i] if self.static_relation[k] == ON) for i in range(n)
@@ -230,8 +237,9 @@ class Scene:
         #: per object, the static objects that also stand ON it (near while it is close)
         self.also_on_it: tuple[tuple[int, ...], ...] = tuple(tuple(x) for x in on_hosts)
         self._also_on = any(self.also_on_it)
-        #: whether grabbables may lie on grabbables (a plate that is a surface)
-        self._nested = any(
+        #: whether grabbables may lie on grabbables (a plate that is a surface; in scenes
+        #: with VirtualHome's verbs, a bookmark put on a book)
+        self._nested = (verbs is not None and len(self.grabbables) > 1) or any(
             self.objects[g].has("SURFACES") or self.objects[g].has("CONTAINERS")
             for g in self.grabbables
         )
@@ -390,7 +398,31 @@ class Scene:
             near.update(self._next_to_close(state))
         if self._also_on:
             near.update(self._on_close(state))
+        if self.remembers_grabs:
+            near.update(self._put_hosts(state))
         return near
+
+    def _put_hosts(self, state: State) -> set[int]:
+        """Where close grabbables lie (scenes with VirtualHome's verbs): VirtualHome's put
+        makes the object and its host close to each other (a ``CLOSE`` edge both ways, until
+        one of them is grabbed), so the host is near while the object is close. Graph scenes
+        say where an unmoved object is close to (:attr:`proximity`), so there only moved
+        objects count; in YAML scenes every object is next to its host."""
+        out: set[int] = set()
+        parents, initial, objs, prox = state[6], self.initial_parents, self.objects, self._prox
+        for c in state[1]:
+            slot = self.grab_slot.get(c)
+            if slot is not None:
+                code = parents[slot]
+                if code >= 0 and (code != initial[slot] or not prox):
+                    if not objs[code >> 1].is_room:
+                        out.add(code >> 1)
+        return out
+
+    def host_next_to(self, slot: int, code: int) -> bool:
+        """Whether the grabbable of ``slot``, placed by ``code``, is next to its host (close
+        both ways, as :meth:`_put_hosts` counts it)."""
+        return self.remembers_grabs and (code != self.initial_parents[slot] or not self._prox)
 
     def _on_close(self, state: State) -> set[int]:
         """Static objects that also stand ON a close object (graph scenes), not moved."""
@@ -418,6 +450,8 @@ class Scene:
         for c in state[1]:
             if self.proximity[c] and not self._moved(state, c):
                 out.update(t for t in self.proximity[c] if not self._moved(state, t))
+        if self.body_neighbours and state[1]:
+            out.update(t for t in self.body_neighbours if not self._moved(state, t))
         return out
 
     def is_near(self, state: State, i: int) -> bool:
@@ -430,8 +464,12 @@ class Scene:
             code = state[6][slot]
             if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
                 return True
+            if self.remembers_grabs and i in self._put_hosts(state):
+                return True
             return self._prox and self._near_by(state, i)
         if self.static_parent[i] in close or (self._prox and self._near_by(state, i)):
+            return True
+        if self.remembers_grabs and i in self._put_hosts(state):
             return True
         return self._also_on and any(
             c >> 1 in close and c & 1 == ON and not self._moved(state, c >> 1)
@@ -442,6 +480,8 @@ class Scene:
         """Whether ``i`` is next to a close object (graph scenes' proximity), neither moved."""
         if self._moved(state, i):
             return False
+        if i in self.body_neighbours and state[1]:
+            return True
         return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
@@ -467,6 +507,8 @@ class Scene:
             out.extend(near_ap[t] for t in self._next_to_close(state))
         if self._also_on:
             out.extend(near_ap[t] for t in self._on_close(state))
+        if self.remembers_grabs:
+            out.extend(near_ap[t] for t in self._put_hosts(state) if t in near_ap)
         for c in close:
             out.append(near_ap[c])
             for k in children[c]:

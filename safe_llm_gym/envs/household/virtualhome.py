@@ -230,6 +230,8 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
         if not (rel_code == INSIDE and scene.parent_of(state, p) == HELD):
             edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops)
+        if scene.host_next_to(slot, code):
+            edges.append((ids[i], "CLOSE", ids[p]))  # put there: close both ways, as a put
         if code == scene.initial_parents[slot]:
             for c in scene.also_placed[slot]:
                 edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
@@ -248,7 +250,9 @@ def _character_edges(scene: Scene, state: State, cid: int) -> list[tuple[int, st
     ids = [o.id for o in scene.objects]
     room, close, facing, sit_on, rh, lh = state[:6]
     edges = [(cid, "INSIDE", ids[room])]
-    near = set(close) | set(scene.body_parts) | {h for h in (rh, lh) if h >= 0}
+    # body parts: close after a [walk] to an object, not after one to a room (VirtualHome's)
+    body = scene.body_parts if close else frozenset()
+    near = set(close) | set(body) | {h for h in (rh, lh) if h >= 0}
     for c in sorted(near):
         edges += [(cid, "CLOSE", ids[c]), (ids[c], "CLOSE", cid)]
     if facing >= 0:
@@ -508,6 +512,11 @@ def _explain(
         if verb == "watch" and ours and not theirs and not diff:  # "not in this room"
             return "held_object_room"
     if args and args[0] in scene.body_parts and ours and not theirs:
+        return "body_parts"
+    body_next = scene.body_neighbours
+    if body_next and ours == theirs and diff and diff <= {scene.near_ap[t] for t in body_next}:
+        return "body_parts"  # what hair lying on the couch is next to, after no [walk]
+    if ours and not theirs and args and args[0] in body_next:
         return "body_parts"
     if verb in ("grab", "putobjback") and ours != theirs and remembered:
         return "stale_grab"
