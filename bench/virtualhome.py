@@ -118,7 +118,9 @@ def agreement(steps: int, seed: int, graph_steps: int = 0) -> dict[str, Any]:
 def programs(limit: int) -> dict[str, Any]:
     """The VirtualHome programs in both executors (the first ``limit`` of them)."""
     pairs = program_pairs()[:limit]
-    ours_ok = theirs_ok = both = agree_all = agree_objects = 0
+    ours_ok = theirs_ok = both = agree_all = agree_objects = agree_documented = 0
+    final_tags: collections.Counter[str] = collections.Counter()
+    tag_examples: dict[str, str] = {}
     first_failure: collections.Counter[str] = collections.Counter()
     final_diff: collections.Counter[str] = collections.Counter()
     examples: dict[str, str] = {}
@@ -150,6 +152,17 @@ def programs(limit: int) -> dict[str, Any]:
                 a for a in their if not a.startswith("near_")
             }
             if mine != their:
+                env.reset()
+                acts = []
+                for line in prog.lines:
+                    ga = env.world.actions[env.action_index(line)]
+                    acts.append((ga.verb, ga.args))
+                    env.step(line)
+                dis = compare(env.scene, acts, graph=graph)[1]
+                agree_documented += all(d.reason for d in dis)
+                for tag in {d.reason for d in dis}:
+                    final_tags[tag] += 1
+                    tag_examples.setdefault(tag, txt.name)
                 for a in sorted(mine ^ their):
                     side = "ours" if a in mine else "evolving_graph"
                     final_diff[f"only in {side}: {_ap_kind(env.scene, a)}"] += 1
@@ -161,6 +174,9 @@ def programs(limit: int) -> dict[str, Any]:
         "both_executed": both,
         "final_states_agree": agree_all,
         "final_states_agree_but_near": agree_objects,
+        "final_states_agree_but_documented": agree_all + agree_documented,
+        "final_difference_tags": dict(final_tags.most_common()),
+        "final_difference_tag_examples": tag_examples,
         "our_first_failures": dict(first_failure.most_common()),
         "our_first_failure_examples": examples,
         "evolving_graph_failed": theirs_failed,
@@ -272,6 +288,15 @@ def main(argv: list[str] | None = None) -> int:
             f"| both: final states agree on every label AP but near_* | "
             f"{progs['final_states_agree_but_near']} of {progs['both_executed']} |"
         )
+        print(
+            f"| both: final states agree on every label AP but those a deliberate difference "
+            f"explains | {progs['final_states_agree_but_documented']} of {progs['both_executed']} |"
+        )
+        print("\nprograms whose final states differ, per deliberate difference (a program may")
+        print("count under several; **undocumented**: a difference none explains):\n")
+        for tag, v in progs["final_difference_tags"].items():
+            label = f"`{tag}`" if tag else "**undocumented**"
+            print(f"* {v} x {label} (e.g. {progs['final_difference_tag_examples'][tag]})")
         print("\nwhere ours stops first, per verb and reason (objects written <x>):\n")
         print("| count | verb: reason | first example |")
         print("|---|---|---|")

@@ -295,6 +295,7 @@ class EvolvingGraph:
 
     def load(self, state: State) -> None:
         """Replace VirtualHome's state by the export of ``state``."""
+        self._cid = char_id(self.scene)
         self._load_graph(export_graph(self.scene, state), state)
 
     def load_graph(self, graph: Mapping[str, Any]) -> None:
@@ -549,9 +550,16 @@ def _inside_ap(scene: Scene, args: tuple[int, ...]) -> str:
 
 
 def compare(
-    scene: Scene, actions: Iterable[tuple[str, tuple[int, ...]]], state: State | None = None
+    scene: Scene,
+    actions: Iterable[tuple[str, tuple[int, ...]]],
+    state: State | None = None,
+    graph: Mapping[str, Any] | None = None,
 ) -> tuple[int, list[Disagreement]]:
     """Run ``actions`` (``(verb, args)`` pairs) in ours and in VirtualHome's executor.
+
+    VirtualHome starts from the export of ``state`` (default: the scene's initial state),
+    or from ``graph`` itself where given (the VirtualHome graph a graph scene was read from,
+    whose initial state ``state`` then must be: a program on its own graph).
 
     After every step both the executability and every state AP are compared; after a
     disagreement VirtualHome is re-synchronised from our state (so one difference is counted
@@ -564,6 +572,8 @@ def compare(
     """
     s = scene.initial_state() if state is None else state
     oracle = EvolvingGraph(scene, s)
+    if graph is not None:
+        oracle.load_graph(graph)
     out: list[Disagreement] = []
     n = 0
     for n, (verb, args) in enumerate(actions, start=1):
@@ -591,3 +601,4 @@ def compare(
             oracle.state.executor_data.update(memory)
         s = after
     return n, out
+
