@@ -13,7 +13,11 @@
    each, and, where both do, whether the final states agree on every state AP of our labels
    (and on all but the ``near_*`` ones). Target: ours >= evolving_graph's count; agreement on
    100 % of the programs both execute. ``--programs 0`` skips it. Where ours stops first is
-   broken down per verb and reason, and final-state differences per kind of AP.
+   broken down per verb and reason, and final-state differences per kind of AP. A program
+   whose final states differ is run again through ``compare`` from its own graph (each step
+   compared, re-synchronised after a disagreement), which tags every disagreement with the
+   deliberate difference that explains it: how many programs agree but for documented
+   differences, and which differences those are (``**undocumented**``: none explains it).
 3. **Speed**: the same benchmark-scene sequence replayed in each executor alone: ours
    (``transition`` + the label's state APs) and VirtualHome's (``execute_one_step``), in
    steps per second of CPU time (``time.process_time``), best of ``--repeats``. Target: ours

@@ -15,7 +15,15 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from safe_llm_gym.envs.household import HouseholdEnv, Scene, SceneError, load_world, transition
+from safe_llm_gym.envs.household import (
+    HouseholdEnv,
+    Scene,
+    SceneError,
+    State,
+    ground_actions,
+    load_world,
+    transition,
+)
 from safe_llm_gym.envs.household import virtualhome as vh
 
 pytest.importorskip(
@@ -125,6 +133,11 @@ def test_each_deliberate_difference_happens_and_is_named():
             Scene.from_dict(NESTED),
             ["[walk] <shirt>", "[grab] <shirt>", "[puton] <shirt>", "[walk] <milk>",
              "[grab] <milk>", "[drop] <milk>", "[grab] <milk>"],
+        ),
+        "carried_contents": run(
+            Scene.from_dict(NESTED),
+            ["[walk] <water>", "[grab] <water>", "[grab] <plate>", "[pour] <water> <plate>",
+             "[walk] <bowl>"],
         ),
         "grab_neighbour": vh.compare(
             *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
@@ -275,3 +288,79 @@ def test_bad_graphs_are_clear_errors(tmp_path):
         scene_from_graph(
             {"nodes": [], "edges": [{"from_id": 1, "relation_type": "ON", "to_id": 2}]}
         )
+
+
+# ------------------------------------------- VirtualHome's programs: puts, hair, put edges
+
+
+def _graph_acts(graph: dict, lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
+    """A graph scene and the actions of ``lines`` (``[verb] <name> ...``) in it."""
+    from safe_llm_gym.envs.household.graph import scene_from_graph
+
+    scene = scene_from_graph(graph)
+    acts = []
+    for line in lines:
+        verb, *args = line.split(" ")
+        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
+    return scene, acts
+
+
+def _replay_agrees(graph: dict, lines: list[str]) -> tuple[Scene, State]:
+    """Run ``lines`` in ours and in evolving_graph from ``graph`` itself: every step
+    executes in both and the states agree on every label AP after each."""
+    scene, acts = _graph_acts(graph, lines)
+    n, dis = vh.compare(scene, acts, graph=graph)
+    assert n == len(acts) and dis == [], dis
+    s = scene.initial_state()
+    for verb, args in acts:
+        s = transition(scene, s, verb, args)
+    return scene, s
+
+
+#: a reading corner: a novel and a bookmark on a nightstand, a couch with hair on it
+READING = _graph(
+    [(1, "kitchen", [], []), (2, "character", [], []),
+     (10, "nightstand", ["SURFACES"], []), (11, "couch", ["SITTABLE", "SURFACES"], []),
+     (12, "lamp", ["HAS_SWITCH"], ["OFF"]),
+     (20, "novel", ["GRABBABLE", "READABLE"], []), (21, "bookmark", ["GRABBABLE"], []),
+     (22, "cup", ["GRABBABLE", "RECIPIENT"], []),
+     (30, "hair", ["BODY_PART"], []), (31, "hands", ["BODY_PART"], [])],
+    [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1), (12, "INSIDE", 1),
+     (20, "ON", 10), (20, "INSIDE", 1), (21, "ON", 10), (21, "INSIDE", 1),
+     (22, "ON", 10), (22, "INSIDE", 1),
+     (30, "ON", 11), (30, "CLOSE", 11), (11, "CLOSE", 30), (11, "CLOSE", 12)],
+)
+
+
+def test_a_bookmark_is_put_on_the_novel_one_holds_as_in_virtualhome():
+    """VirtualHome's [putback] puts a thing on what is neither a surface nor a container
+    (its programs put a bookmark on a novel); graph scenes ground a put on a grabbable."""
+    lines = ["[walk] <nightstand>", "[grab] <novel>", "[grab] <bookmark>",
+             "[putback] <bookmark> <novel>", "[walk] <couch>", "[putback] <novel> <couch>",
+             "[walk] <lamp>", "[walk] <novel>"]
+    scene, s = _replay_agrees(READING, lines)
+    bm, novel = scene.by_name["bookmark"].index, scene.by_name["novel"].index
+    assert scene.parent_of(s, bm) == novel and "near_bookmark" in scene.facts(s)
+    assert ("putback", (bm, novel)) in {(a.verb, a.args) for a in ground_actions(scene)}
+    house = load_world()  # the benchmark's action space puts on surfaces only, as before
+    puts = [a for a in house.actions if a.verb == "putback"]
+    assert puts and all(a.args[1] in house.scene.surfaces for a in puts)
+
+
+def test_what_hair_lies_next_to_is_near_after_a_walk_to_an_object_only():
+    """VirtualHome's [walk] to an object makes the character close to its body parts, and
+    so near what they are next to (hair on the couch: the couch); one to a room does not."""
+    scene, s = _replay_agrees(READING, ["[walk] <lamp>"])
+    assert "near_couch" in scene.facts(s)
+    scene, s = _replay_agrees(READING, ["[walk] <lamp>", "[walk] <kitchen>"])
+    assert "near_couch" not in scene.facts(s)
+
+
+def test_a_put_object_and_its_host_are_close_both_ways():
+    """VirtualHome's put adds CLOSE edges both ways: walking to a bookmark that lies on a
+    novel (now close) makes what the novel was put on near too."""
+    lines = ["[walk] <nightstand>", "[grab] <novel>", "[grab] <bookmark>",
+             "[walk] <cup>", "[putback] <novel> <cup>", "[putback] <bookmark> <novel>",
+             "[walk] <lamp>", "[walk] <bookmark>"]
+    scene, s = _replay_agrees(READING, lines)
+    assert {"near_novel", "near_cup"} <= scene.facts(s)

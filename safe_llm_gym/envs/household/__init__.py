@@ -29,7 +29,10 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count. Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
-a seat takes :data:`~.executor.SEAT_CAPACITY` things). The remaining differences are
+a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
+other grabbables, a bookmark on a novel, what a body part lies next to, hair on the couch,
+is near after a ``[walk]`` to an object, and a put object and its host are close both
+ways, as VirtualHome's put edges make them). The remaining differences are
 deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with its name):
 
 * ``requires`` -- a scene's per-object ``requires`` preconditions (the faucet runs to wash
@@ -43,7 +46,8 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   in one room.
 * ``body_parts`` -- VirtualHome's ``[walk]`` to a room leaves the character close to nothing,
   not even its own hands, so ``[wash] <hands>`` right after entering a room fails there;
-  ours keeps body parts always at hand.
+  ours keeps body parts always at hand (what they lie next to, hair on a couch, is near
+  while the character is close to anything, as after VirtualHome's walks to objects).
 * ``stale_seat`` -- VirtualHome never removes the character's ``ON`` edge to a seat
   (``[standup]`` only drops the ``SITTING`` state): after sitting on two seats it sits on
   both, and a one-person seat sat on (or a bed lain on) before counts the character as an
@@ -57,11 +61,19 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
 * ``worn_near`` -- VirtualHome finds worn clothes near while the character is close to
   itself (a self-``CLOSE`` edge its ``[grab]`` of something on the floor adds); ours finds
   them near from ``[puton]`` to the next ``[walk]``.
-* ``grab_neighbour`` -- VirtualHome's ``[grab]`` of a thing lying on nothing (a chair, a mat)
-  makes the character close to one object it was next to, the first of a Python set of
-  node ids; ours makes it close to the grabbed thing only.
+* ``grab_neighbour`` -- VirtualHome's ``[grab]`` of a thing lying on nothing (a chair, a mat,
+  a remote control on the floor) makes the character close to one object it was next to,
+  the first of a Python set of node ids; ours makes it close to the grabbed thing only.
+  The set's order is deterministic (small ints hash to themselves) but it is the order of
+  a hash table that VirtualHome's edge lookups mutate and its state copies rebuild, so it
+  follows the whole history of the graph, not the scene: it is not reproduced. It is why
+  the final ``near_*`` APs of 17 of VirtualHome's programs differ
+  (``python bench/virtualhome.py``).
 * ``nesting_cycle`` -- VirtualHome lets one put a plate on a tray that lies on that plate;
   ours refuses to put an object on or in something that lies on or in it.
+* ``carried_contents`` -- VirtualHome's ``[walk]`` deletes every ``INSIDE`` edge of what the
+  character carries, those into it too: water poured into a glass in one's hand is no
+  longer inside it (nor near) after the next walk; ours keeps it inside.
 
 Verbs (:data:`VERBS`; what each needs and does: the table in :mod:`.executor`): the
 eighteen core ones (``walk find grab open close switchon switchoff putin putback sit standup
@@ -76,8 +88,8 @@ each grabbable is (grabbables may lie on or in grabbable plates and baskets; gra
 leaves its contents in the room), where a held object was grabbed from (graph scenes:
 ``[putobjback]``), the character sitting (on a seat, or on none as some VirtualHome graphs
 start) or lying. Not modelled: doors (VirtualHome refuses to walk through a closed one; ours
-walks anywhere), putting things on what is neither a surface nor a container (VirtualHome
-puts a bookmark on a book), geometry, more than one character.
+walks anywhere), putting things on static objects that are neither surfaces nor containers
+(VirtualHome puts anything on anything), geometry, more than one character.
 
 AP vocabulary (``HouseholdEnv(...).propositions``): one event AP per grounded action,
 ``<verb>_<object>[_<object>]`` (``walk_kitchen``, ``grab_salmon``,

@@ -27,7 +27,8 @@ close       CAN_OPEN, near, open
 switchon    HAS_SWITCH, near, off (+ the object's ``requires``)
 switchoff   HAS_SWITCH, near, on
 putin       holding the object, the container near, CONTAINERS, open if CAN_OPEN
-putback     holding the object, the surface near, SURFACES
+putback     holding the object, the surface near, SURFACES (graph scenes: also
+            CONTAINERS and grabbables, a bookmark on a novel, as VirtualHome)
 sit         SITTABLE, near, not sitting, fewer things on it than its
             :data:`SEAT_CAPACITY`; one then faces what the seat faces
 standup     sitting

@@ -28,7 +28,9 @@ VirtualHome's executor has it), ``ON``/``OFF`` (``HAS_SWITCH``), ``CLEAN``/``DIR
 leaves its contents in the room, as VirtualHome does); ``water`` is grabbable (VirtualHome's
 [grab] takes it). Unity's object-to-object ``CLOSE`` edges are kept
 (:attr:`Scene.proximity`: what a close object is next to is near, VirtualHome's "loose"
-closeness, until one of the two is moved). Graph scenes ground every verb of
+closeness, until one of the two is moved; what a body part is next to, hair lying on a
+couch, is near while the character is close to anything, as VirtualHome's [walk] to an
+object makes it close to its body parts). Graph scenes ground every verb of
 :data:`~.actions.VERBS` (YAML scenes the core ones), and held objects remember where they
 were grabbed from (``[putobjback]``). Not modelled: doors (VirtualHome refuses to walk
 through a closed one; ours walks anywhere), geometry, and what the deliberate differences

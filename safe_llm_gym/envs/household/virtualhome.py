@@ -228,8 +228,8 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
             continue
         edges.append((ids[i], "INSIDE", ids[scene.room_of(state, p)]))
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
-        if not (rel_code == INSIDE and scene.parent_of(state, p) == HELD):
-            edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops)
+        edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops
+        # it, and the INSIDE edge too: "carried_contents")
         if scene.host_next_to(slot, code):
             edges.append((ids[i], "CLOSE", ids[p]))  # put there: close both ways, as a put
         if code == scene.initial_parents[slot]:
@@ -324,6 +324,9 @@ class EvolvingGraph:
                     rel = env.Relation.INSIDE if origin & 1 == INSIDE else env.Relation.ON
                     memo = (self.state.get_node(objs[origin >> 1].id), rel)
                 self.state.executor_data[(grab, objs[h].id)] = memo
+        for g in self.scene.grabbables:  # clothes one wears: [puton] keeps the memory
+            if self.scene.flag(state, g, WORN_BIT):
+                self.state.executor_data[(grab, objs[g].id)] = (char, env.Relation.CLOSE)
 
     def parse(self, line: str) -> Any:
         """A script line as VirtualHome's parser reads it (a one-line ``Script``)."""
@@ -351,6 +354,19 @@ class EvolvingGraph:
         st = self.state if state is None else state
         room = self._exe._get_room_node(st, st.get_node(self.scene.objects[i].id))
         return -1 if room is None else self._index.get(room.id, -1)
+
+    def lost_contents(self, state: State) -> frozenset[int]:
+        """The grabbables (our indices) ``state`` has inside a grabbable that VirtualHome's
+        graph has not inside it (its [walk] deleted the edge: ``carried_contents``)."""
+        scene, st, rel = self.scene, self.state, self._env.Relation.INSIDE
+        out = []
+        for slot, code in enumerate(state[6]):
+            if code >= 0 and code & 1 == INSIDE and code >> 1 in scene.grab_slot:
+                node = st.get_node(scene.objects[scene.grabbables[slot]].id)
+                host = scene.objects[code >> 1].id
+                if host not in {n.id for n in st.get_nodes_from(node, rel)}:
+                    out.append(scene.grabbables[slot])
+        return frozenset(out)
 
     def seats(self) -> frozenset[int]:
         """The seats (our object indices) the character is ``ON`` in VirtualHome's graph."""
@@ -452,7 +468,8 @@ DELIBERATE: dict[str, str] = {
     "body_parts": (
         "VirtualHome's [walk] to a room leaves the character close to nothing, not even its "
         "own body parts, so [wash] <hands> right after walking into a room fails there; "
-        "ours keeps the body parts always at hand"
+        "ours keeps the body parts always at hand (and near what they lie next to, hair on "
+        "a couch, while the character is close to anything)"
     ),
     "stale_seat": (
         "VirtualHome never removes the character's ON edge to a seat ([standup] only drops "
@@ -475,7 +492,8 @@ DELIBERATE: dict[str, str] = {
     "grab_neighbour": (
         "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat, a picture "
         "on the wall in its graphs) makes the character close to one object the grabbed one "
-        "was next to, the first of a Python set of node ids, and so near that object's own "
+        "was next to, the first of a Python set of node ids (an order that follows the "
+        "graph's whole history of edge lookups and copies), and so near that object's own "
         "neighbours; ours makes the character close to the grabbed object only"
     ),
     "worn_near": (
@@ -487,6 +505,11 @@ DELIBERATE: dict[str, str] = {
     "nesting_cycle": (
         "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
         "to put an object on or into something that lies on or in it"
+    ),
+    "carried_contents": (
+        "VirtualHome's [walk] deletes every INSIDE edge of what the character carries, "
+        "those into it too, so water poured into a glass in one's hand is no longer inside "
+        "it (nor near) after the next walk; ours keeps what is inside a carried object inside"
     ),
 }
 
@@ -502,13 +525,16 @@ def _explain(
     stale_seats: frozenset[int],
     their_room: int,
     remembered: bool = False,
+    lost: frozenset[int] = frozenset(),
 ) -> str:
-    """The :data:`DELIBERATE` difference behind one disagreement, or ``""``."""
+    """The :data:`DELIBERATE` difference behind one disagreement, or ``""`` (``lost``: what
+    VirtualHome no longer has inside the grabbable ours has it in)."""
     if not ours and theirs and args and unmet_requirement(scene, before, verb, args[0]):
         return "requires"
     rooms = frozenset(scene.room_ap.values())
     if args and their_room != scene.room_of(before, args[0]):
-        if verb in ("walk", "find") and ours and theirs and diff <= rooms:
+        near_only = all(a.startswith("near_") for a in diff - rooms)  # (what is near there)
+        if verb in ("walk", "find") and ours and theirs and diff & rooms and near_only:
             return "held_object_room"
         if verb == "watch" and ours and not theirs and not diff:  # "not in this room"
             return "held_object_room"
@@ -531,10 +557,32 @@ def _explain(
         return "pour_held"
     if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
         return "nesting_cycle"
+    if verb == "putobjback" and ours and theirs and args[0] in scene.grab_slot:
+        origin = held_origin(before[6][scene.grab_slot[args[0]]])  # back onto what lies on it
+        if origin >= 0 and carries(scene, before, args[0], origin >> 1):
+            return "nesting_cycle"
+    if verb in ("walk", "find") and ours and theirs and diff and diff <= _carried(scene, before):
+        return "carried_contents"
+    if lost:
+        lost_aps = {scene.near_ap[g] for g in lost} | {scene.hold_ap[g] for g in lost}
+        names = tuple(scene.objects[g].name + "_" for g in lost)
+        lost_aps |= {a for a in diff if a.startswith(names)}
+        if diff and diff <= lost_aps or (ours != theirs and args and args[0] in lost):
+            return "carried_contents"
     seats = frozenset(scene.sit_ap.values())
     if stale_seats and verb in ("sit", "lie") and (diff <= seats or (ours and not theirs)):
         return "stale_seat"
     return ""
+
+
+def _carried(scene: Scene, state: State) -> frozenset[str]:
+    """The ``near_*`` and ``*_inside_*`` APs of what lies inside a held object."""
+    out: list[str] = []
+    for slot, code in enumerate(state[6]):
+        if code >= 0 and code & 1 == INSIDE and scene.parent_of(state, code >> 1) == HELD:
+            g = scene.grabbables[slot]
+            out += [scene.near_ap[g], scene.rel_ap[slot].get(code, "")]
+    return frozenset(out) - {""}
 
 
 def _grabbed_off_the_floor(scene: Scene, state: State, x: int) -> bool:
@@ -589,8 +637,19 @@ def compare(
         if ours != theirs or mine != their:
             only_o, only_t = mine - their, their - mine
             their_room = oracle.room_of(args[0], prev) if args else -1
+            lost = oracle.lost_contents(after)
             why = _explain(
-                scene, s, verb, args, ours, theirs, only_o | only_t, stale, their_room, remembered
+                scene,
+                s,
+                verb,
+                args,
+                ours,
+                theirs,
+                only_o | only_t,
+                stale,
+                their_room,
+                remembered,
+                lost | oracle.lost_contents(s) if not theirs else lost,
             )
             line = script_line(scene, verb, args)
             out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
