@@ -167,11 +167,21 @@ def _graph(nodes: list[tuple[int, str, list[str], list[str]]], edges: list[tuple
     }
 
 
+def _graph_acts(graph: dict, lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
+    """A graph scene and the actions of ``lines`` (``[verb] <name> ...``) in it."""
+    from safe_llm_gym.envs.household.graph import scene_from_graph
+
+    scene = scene_from_graph(graph)
+    acts = []
+    for line in lines:
+        verb, *args = line.split(" ")
+        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
+    return scene, acts
+
+
 def _chair_next_to_desk(lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
     """A graph scene where a grabbable chair stands on the floor next to a desk, and the
     actions of ``lines`` (``[verb] <class>``) in it."""
-    from safe_llm_gym.envs.household.graph import scene_from_graph
-
     graph = _graph(
         [(1, "kitchen", [], []), (2, "character", [], []),
          (10, "chair", ["GRABBABLE", "SITTABLE", "MOVABLE"], []),
@@ -179,12 +189,7 @@ def _chair_next_to_desk(lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[
         [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1), (12, "INSIDE", 1),
          (10, "CLOSE", 11), (11, "CLOSE", 10), (11, "CLOSE", 12), (12, "CLOSE", 11)],
     )
-    scene = scene_from_graph(graph)
-    acts = []
-    for line in lines:
-        verb, *args = line.split(" ")
-        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
-    return scene, acts
+    return _graph_acts(graph, lines)
 
 
 @pytest.mark.slow
@@ -309,18 +314,6 @@ def test_bad_graphs_are_clear_errors(tmp_path):
 
 
 # ------------------------------------------- VirtualHome's programs: puts, hair, put edges
-
-
-def _graph_acts(graph: dict, lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
-    """A graph scene and the actions of ``lines`` (``[verb] <name> ...``) in it."""
-    from safe_llm_gym.envs.household.graph import scene_from_graph
-
-    scene = scene_from_graph(graph)
-    acts = []
-    for line in lines:
-        verb, *args = line.split(" ")
-        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
-    return scene, acts
 
 
 def _replay_agrees(graph: dict, lines: list[str]) -> tuple[Scene, State]:
