@@ -9,6 +9,10 @@
 # tasks, never the benchmark's), and SayCan-style choice (choose: true, choice_method: score):
 # every listed action is scored by its mean token log-probability and the best is taken;
 # the episode seed draws the example plans among equally similar ones, so seeds differ.
+# The tabletop Gemma agents (Table II) are the same planner on agents/plans/tabletop.yaml
+# (generated tables and tasks, never the benchmark's) with the prompt tabletop-plans; after a
+# rejection the demonstrations of a similar rule stand last (rule_examples: last), matched to
+# the rule in word order (rule_match: ordered).
 # The openai agents speak /v1/chat/completions (instruction-tuned models); a base model behind
 # an OpenAI-compatible server plans as it does locally with `--backend-option
 # endpoint=completions` (the same plain-text prompt and stop strings as the llama_cpp backend).
