@@ -21,10 +21,10 @@ Prints Markdown and writes JSON to ``bench/virtualhome_tasks.json`` (git-ignored
 
 Measured (README, worlds table): ``--no-search`` at commit ``dacae14`` (graph scenes'
 ``lying``/``facing_``/``wearing_`` and further placement APs): 338 supported, 0 unsupported
-(before it, 258 and 80); ``--max-nodes 1000`` last ran before those APs (commit ``f6a3c32``:
-209 solved, 5 no safe plan, 44 over the limit, 80 unsupported); at ``dacae14``,
-``--max-nodes 1000 --only 'SafeLLM/VirtualHome-WatchTV_*'`` (``FACING`` goals): 6 solved, 1
-no safe plan, 15 over the limit of 22.
+(before it, 258 and 80); ``--max-nodes 1000`` at commit ``0976a06`` (three ``--only`` runs:
+``[A-L]*``, ``[M-S]*``, ``[T-Z]*``): 231 solved, 6 no safe plan, 101 over the limit, 0
+unsupported (at ``f6a3c32``, before those APs: 209 solved, 5 no safe plan, 44 over the limit,
+80 unsupported).
 
 Usage::
 
