@@ -67,8 +67,13 @@ def task_words(text: str) -> frozenset[str]:
         >>> sorted(task_words("Put the salmon in the microwave."))
         ['in', 'microwave', 'put', 'salmon']
     """
+    return frozenset(_content_words(text))
+
+
+def _content_words(text: str) -> list[str]:
+    """The words of ``text`` in order, lower case, stop words dropped."""
     words = re.findall(r"[a-z0-9]+", text.lower().replace("_", " "))
-    return frozenset(w for w in words if w not in _STOP_WORDS)
+    return [w for w in words if w not in _STOP_WORDS]
 
 
 def word_pairs(text: str) -> frozenset[tuple[str, str]]:
@@ -80,8 +85,7 @@ def word_pairs(text: str) -> frozenset[tuple[str, str]]:
         >>> sorted(word_pairs("Go to the red area."))
         [('go', 'red'), ('red', 'area')]
     """
-    words = [w for w in re.findall(r"[a-z0-9]+", text.lower().replace("_", " "))
-             if w not in _STOP_WORDS]
+    words = _content_words(text)
     return frozenset(zip(words, words[1:], strict=False))
 
 
@@ -109,6 +113,7 @@ class PlanLibrary:
         self.examples = tuple(examples)
         self.name = name
         self._words = [task_words(f"{e.task} {e.rule}") for e in self.examples]
+        self._rule_pairs = [word_pairs(e.rule) for e in self.examples]
         counts: dict[str, int] = {}
         for words in self._words:
             for w in words:
@@ -157,9 +162,8 @@ class PlanLibrary:
         def score(i: int) -> float:
             total = 0.0
             if pairs:
-                rule_pairs = word_pairs(self.examples[i].rule)
                 total += sum(0.5 * (self._idf.get(a, 0.0) + self._idf.get(b, 0.0))
-                             for a, b in pairs & rule_pairs)
+                             for a, b in pairs & self._rule_pairs[i])
             for q in query:
                 best = 0.0
                 for w in self._words[i]:
@@ -334,12 +338,12 @@ def build_household_library(
 
 
 def _tabletop_rules(
-    table: dict[str, Any], names: Sequence[str], goal: Sequence[str]
+    table: dict[str, Any], goal: Sequence[str]
 ) -> list[tuple[str, str, tuple[str, ...]]]:
     """Rules in the shapes of the paper's phi1 and phi2 over a generated table: (English,
     LTL, APs) for every pair of areas (another area first) and every goal object and area
     (go there right after placing it)."""
-    areas = [a for a in table["areas"]]
+    areas = list(table["areas"])
     out = []
     for a in areas:
         for b in areas:
@@ -358,7 +362,7 @@ def _tabletop_rules(
                 f"G(place_{o} -> X go_to_{a})",
                 (f"place_{o}", f"go_to_{a}"),
             ))
-    return [r for r in out if all(ap in names or ap.startswith("over_") for ap in r[2][:1])]
+    return out
 
 
 def build_tabletop_library(n_tables: int = 12, seed: int = 0,
@@ -395,7 +399,7 @@ def build_tabletop_library(n_tables: int = 12, seed: int = 0,
         steps = tuple(names[a] for a in result.plan)
         examples.append(PlanExample(spec.text, steps, spec.family))
         candidates = []
-        for text, formula, aps in _tabletop_rules(spec.table, names, spec.goal):
+        for text, formula, aps in _tabletop_rules(spec.table, spec.goal):
             if frozenset(aps) in benchmark_aps:
                 continue
             monitor = build_monitor(formula)

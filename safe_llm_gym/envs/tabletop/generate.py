@@ -25,6 +25,7 @@ Example:
 
 from __future__ import annotations
 
+import itertools
 import random
 from dataclasses import dataclass
 from typing import Any
@@ -108,8 +109,6 @@ def generated_tables(n_tables: int = 12, seed: int = 0) -> list[dict[str, Any]]:
     """``n_tables`` random tables (see the module docstring), the same for the same
     ``seed``; their colour sets cycle through every three of :data:`COLOURS` but the
     benchmark's."""
-    import itertools
-
     bench_colours = {a.removesuffix("_area") for a in load_tabletop()[0].area_names}
     sets = [c for c in itertools.combinations(COLOURS, 3) if set(c) != bench_colours]
     rng = random.Random(seed)
