@@ -459,14 +459,13 @@ class Scene:
         say where an unmoved object is close to (:attr:`proximity`), so there only moved
         objects count; in YAML scenes every object is next to its host."""
         out: set[int] = set()
-        parents, initial, objs, prox = state[6], self.initial_parents, self.objects, self._prox
+        parents, objs = state[6], self.objects
         for c in state[1]:
             slot = self.grab_slot.get(c)
             if slot is not None:
                 code = parents[slot]
-                if code >= 0 and (code != initial[slot] or not prox):
-                    if not objs[code >> 1].is_room:
-                        out.add(code >> 1)
+                if code >= 0 and self.host_next_to(slot, code) and not objs[code >> 1].is_room:
+                    out.add(code >> 1)
         return out
 
     def host_next_to(self, slot: int, code: int) -> bool:
@@ -509,17 +508,15 @@ class Scene:
         close = state[1]
         if i in close or i in self.body_parts:
             return True
+        if self.remembers_grabs and i in self._put_hosts(state):
+            return True
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
             if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
                 return True
-            if self.remembers_grabs and i in self._put_hosts(state):
-                return True
             return self._prox and self._near_by(state, i)
         if self.static_parent[i] in close or (self._prox and self._near_by(state, i)):
-            return True
-        if self.remembers_grabs and i in self._put_hosts(state):
             return True
         return self._also_on and any(
             c >> 1 in close and c & 1 == ON and not self._moved(state, c >> 1)
