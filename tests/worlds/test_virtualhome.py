@@ -375,3 +375,46 @@ def test_a_put_object_and_its_host_are_close_both_ways():
              "[walk] <lamp>", "[walk] <bookmark>"]
     scene, s = _replay_agrees(READING, lines)
     assert {"near_novel", "near_cup"} <= scene.facts(s)
+
+
+#: a bedroom floor: a dress next to pajamas, a mouse on a mousepad on a desk; a kitchen
+#: counter with a glass, a kettle of water next to a sponge
+FLOOR = _graph(
+    [(1, "kitchen", [], []), (2, "character", [], []),
+     (10, "desk", ["SURFACES"], []), (11, "counter", ["SURFACES"], []),
+     (20, "clothes_dress", ["GRABBABLE", "CLOTHES"], []), (21, "pajamas", ["GRABBABLE"], []),
+     (22, "mouse", ["GRABBABLE"], []), (23, "mousepad", ["GRABBABLE", "SURFACES"], []),
+     (24, "glass", ["GRABBABLE", "RECIPIENT"], []),
+     (25, "water", ["GRABBABLE", "POURABLE", "DRINKABLE"], []), (26, "sponge", ["GRABBABLE"], [])],
+    [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1),
+     (20, "INSIDE", 1), (21, "INSIDE", 1), (20, "CLOSE", 21), (21, "CLOSE", 20),
+     (22, "INSIDE", 1), (22, "ON", 23), (22, "ON", 10), (23, "INSIDE", 1), (23, "ON", 10),
+     (24, "INSIDE", 1), (24, "ON", 11), (25, "INSIDE", 1), (25, "ON", 11),
+     (26, "INSIDE", 1), (26, "ON", 11), (25, "CLOSE", 26), (26, "CLOSE", 25)],
+)
+
+
+def test_a_grabbed_object_forgets_its_graph_edges_even_put_back_where_it_was():
+    """VirtualHome's [grab] deletes the object's CLOSE, ON and INSIDE edges for good: a dress
+    dropped back on the floor is no longer next to the pajamas, a mouse put back on its pad
+    no longer also on the desk (the programs file274_1 and file320_2 ended so)."""
+    scene, s = _replay_agrees(FLOOR, ["[walk] <clothes_dress>", "[grab] <clothes_dress>",
+                                      "[drop] <clothes_dress>"])
+    assert scene.parent_of(s, scene.by_name["clothes_dress"].index) == scene.by_name[
+        "kitchen"].index
+    assert "near_clothes_dress" in scene.facts(s) and "near_pajamas" not in scene.facts(s)
+    scene, s = _replay_agrees(FLOOR, ["[walk] <mouse>", "[grab] <mouse>",
+                                      "[putback] <mouse> <mousepad>"])
+    assert "mouse_on_mousepad" in scene.facts(s) and "mouse_on_desk" not in scene.facts(s)
+
+
+def test_poured_water_is_inside_the_recipient_but_not_close_to_it():
+    """VirtualHome's [pour] of water adds only its INSIDE edge (a put adds CLOSE edges both
+    ways): once the character walks away and back to the glass, the water in it is not
+    near, and what it was next to before it was grabbed is not either (file721_2)."""
+    lines = ["[walk] <water>", "[grab] <water>", "[walk] <glass>", "[pour] <water> <glass>",
+             "[walk] <desk>", "[walk] <glass>"]
+    scene, s = _replay_agrees(FLOOR, lines)
+    facts = scene.facts(s)
+    assert "water_inside_glass" in facts and "near_glass" in facts
+    assert "near_water" not in facts

@@ -36,8 +36,11 @@ VirtualHome's semantics were sane and ours differed, ours follows it (walking to
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
 other grabbables, a bookmark on a novel, what a body part lies next to, hair on the couch,
-is near after a ``[walk]`` to an object, and a put object and its host are close both
-ways, as VirtualHome's put edges make them). The remaining differences are
+is near after a ``[walk]`` to an object, a put object and its host are close both
+ways, as VirtualHome's put edges make them, a grabbed object loses for good what the graph
+said it was next to or further placed on, even once put back where it started, and water
+poured into a recipient is inside it but not close to it: :data:`~.model.MOVED_BIT`,
+:data:`~.model.POURED_BIT`). The remaining differences are
 deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with its name):
 
 * ``requires`` -- a scene's per-object ``requires`` preconditions (the faucet runs to wash

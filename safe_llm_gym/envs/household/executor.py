@@ -57,7 +57,8 @@ lie         near, not lying, fewer things on it than its :data:`LIE_CAPACITY`
             (the character counts); one then lies on it
 wipe        near, holding something; makes the object clean
 pour        holding the object, the recipient near; ``water`` leaves the hand
-            and is then inside the recipient (other liquids stay in the hand)
+            and is then inside the recipient (near while close itself, not
+            through the recipient; other liquids stay in the hand)
 plugin      near, a free hand, plugged out; then plugged in
 plugout     near, a free hand, plugged in; then plugged out (VirtualHome checks
             that it is switched off but goes on anyway: so does ours)
@@ -95,10 +96,12 @@ from safe_llm_gym.envs.household.model import (
     CLEAN_BIT,
     FLAG_STRIDE,
     INSIDE,
+    MOVED_BIT,
     ON,
     ON_BIT,
     OPEN_BIT,
     PLUG_BIT,
+    POURED_BIT,
     WORN_BIT,
     State,
     flag_mask,
@@ -184,7 +187,7 @@ def _inside_closed(scene: Scene, state: State, x: int) -> bool:
         if code < 0:
             return False
         hosts = [code]
-        if code == scene.initial_parents[slot]:
+        if scene.unmoved(state, slot):
             hosts += scene.also_placed[slot]
     else:
         p = scene.static_parent[x]
@@ -253,12 +256,11 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
     slot = scene.grab_slot.get(x)
     if slot is None:  # and what else it stands on or in (VirtualHome's [walk])
-        initial = scene.initial_parents
         for h in (c >> 1 for c in scene.static_hosts[x]):
             slot_h = scene.grab_slot.get(h)
-            if slot_h is None or parents[slot_h] == initial[slot_h]:
+            if slot_h is None or scene.unmoved(state, slot_h):
                 walked = walked | {h}
-    elif parents[slot] == scene.initial_parents[slot] and scene.also_placed[slot]:
+    elif scene.also_placed[slot] and scene.unmoved(state, slot):
         walked = walked.union(c >> 1 for c in scene.also_placed[slot])
     # what the character holds goes with it and stays close ([grab] made it close), so a
     # walk to where the character already is leaves the state as it was
@@ -328,6 +330,8 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     new_close = close | {x} if objs[p].is_room else close | {x, p}
     if sit_on == x:  # grabbing the mat one sits on: still sitting, on nothing
         sit_on = room
+    if scene.remembers_grabs:  # VirtualHome's [grab] deletes its graph edges for good
+        flags = flags & ~flag_mask(x, POURED_BIT) | flag_mask(x, MOVED_BIT)
     if hand == 4:
         return (room, new_close, facing, sit_on, x, lh, new_parents, flags)
     return (room, new_close, facing, sit_on, rh, x, new_parents, flags)
@@ -541,13 +545,13 @@ def _on_count(scene: Scene, state: State, x: int) -> int:
     """How many things are on ``x``: static objects, grabbables, the character lying on it."""
     lying = 1 if state[3] == lying_on(x) else 0
     slot = scene.grab_slot.get(x)
-    unmoved = slot is None or state[6][slot] == scene.initial_parents[slot]
+    unmoved = slot is None or scene.unmoved(state, slot)
     also = len(scene.also_on_it[x]) if unmoved else 0  # a bed also ON the mat
     on = x * 2 + ON  # and grabbables also ON it where they started (a mouse on the pad)
     also += sum(
         1
         for k, codes in enumerate(scene.also_placed)
-        if on in codes and state[6][k] == scene.initial_parents[k]
+        if on in codes and scene.unmoved(state, k)
     )
     return scene.static_on_count[x] + state[6].count(x * 2 + ON) + lying + also
 
@@ -703,7 +707,8 @@ def _pour(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     slot = scene.grab_slot[x]
     new_parents = parents[:slot] + (dest * 2 + INSIDE,) + parents[slot + 1 :]
     nrh, nlh = (-1 if rh == x else rh), (-1 if lh == x else lh)
-    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, flags)
+    poured = flags | flag_mask(x, POURED_BIT)  # inside, with no CLOSE edge to the recipient
+    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, poured)
 
 
 def _plug(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:

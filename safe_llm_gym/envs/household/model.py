@@ -6,7 +6,7 @@ actions can share one definition of each:
 
 * :data:`State` -- the dynamic part of a household, an immutable hashable tuple
   ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags)``, and the codes in
-  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; five flag bits per object).
+  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; seven flag bits per object).
 * :class:`SceneObject` -- one object (or room) of a scene.
 * :data:`PROPERTIES`, :data:`STATE_WORDS` -- the VirtualHome properties and state words a
   scene may use.
@@ -18,7 +18,7 @@ actions can share one definition of each:
 Example:
     >>> lamp = SceneObject(index=3, name="lamp", class_name="lamp", id=12,
     ...                    properties=frozenset({"HAS_SWITCH"}))
-    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 16
+    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 22
     ('<lamp> (12)', True, True)
 """
 
@@ -36,6 +36,8 @@ __all__ = [
     "FLAG_STRIDE",
     "HELD",
     "INSIDE",
+    "MOVED_BIT",
+    "POURED_BIT",
     "ON",
     "ON_BIT",
     "OPEN_BIT",
@@ -61,7 +63,7 @@ __all__ = [
 #: a negative code when held: :data:`HELD`, or :func:`held_from` where the scene remembers
 #: where it was grabbed from, as VirtualHome's ``[putobjback]`` needs);
 #: ``flags`` packs :data:`FLAG_STRIDE` bits per object (open, on, clean, plugged in,
-#: worn).
+#: worn, moved, poured).
 State = tuple[int, frozenset[int], int, int, int, int, tuple[int, ...], int]
 
 ON, INSIDE = 0, 1
@@ -87,15 +89,22 @@ def held_origin(code: int) -> int:
 
 
 #: the flag bits of object ``i`` are ``FLAG_STRIDE * i + OPEN_BIT``, ``+ ON_BIT``,
-#: ``+ CLEAN_BIT``, ``+ PLUG_BIT`` (plugged in: ``HAS_PLUG`` objects of graph scenes) and
-#: ``+ WORN_BIT`` (clothes put on: ``[puton]``)
-OPEN_BIT, ON_BIT, CLEAN_BIT, PLUG_BIT, WORN_BIT = 0, 1, 2, 3, 4
-FLAG_STRIDE = 5
+#: ``+ CLEAN_BIT``, ``+ PLUG_BIT`` (plugged in: ``HAS_PLUG`` objects of graph scenes),
+#: ``+ WORN_BIT`` (clothes put on: ``[puton]``) and ``+ MOVED_BIT`` (a grabbable grabbed at
+#: least once, in scenes with VirtualHome's verbs: VirtualHome's ``[grab]`` deletes the
+#: object's ``CLOSE``, ``ON`` and ``INSIDE`` edges for good, so what a graph said it was next
+#: to or further placed on no longer holds once it is put back where it started) and
+#: ``+ POURED_BIT`` (water poured into a recipient, until grabbed again: VirtualHome's
+#: ``[pour]`` files it inside without the ``CLOSE`` edges a put adds, so the recipient being
+#: close does not make it near)
+OPEN_BIT, ON_BIT, CLEAN_BIT, PLUG_BIT, WORN_BIT, MOVED_BIT, POURED_BIT = 0, 1, 2, 3, 4, 5, 6
+FLAG_STRIDE = 7
 
 
 def flag_mask(i: int, bit: int) -> int:
     """The mask of flag ``bit`` (:data:`OPEN_BIT`, :data:`ON_BIT`, :data:`CLEAN_BIT`,
-    :data:`PLUG_BIT`, :data:`WORN_BIT`) of object ``i`` in a state's ``flags``."""
+    :data:`PLUG_BIT`, :data:`WORN_BIT`, :data:`MOVED_BIT`, :data:`POURED_BIT`) of object
+    ``i`` in a state's ``flags``."""
     return 1 << (FLAG_STRIDE * i + bit)
 
 

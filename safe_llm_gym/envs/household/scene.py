@@ -135,8 +135,9 @@ def _placed(slot: int, code: int) -> Callable[[State], bool]:
     return lambda s: s[6][slot] == code
 
 
-def _placed_any(slot: int, codes: tuple[int, ...]) -> Callable[[State], bool]:
-    return lambda s: s[6][slot] in codes
+def _placed_also(scene: Scene, slot: int, code: int) -> Callable[[State], bool]:
+    """A further placement of a graph's grabbable: placed there, or never moved."""
+    return lambda s: s[6][slot] == code or scene.unmoved(s, slot)
 
 
 class Scene:
@@ -442,7 +443,9 @@ class Scene:
         for c in close:
             near.update(self.static_children[c])
         for slot, code in enumerate(state[6]):
-            if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
+            if code < 0 or (self._nested and self._on_held(state, code)):
+                near.add(self.grabbables[slot])
+            elif (code >> 1) in close and self.host_close(state, slot, code):
                 near.add(self.grabbables[slot])
         if self._prox:
             near.update(self._next_to_close(state))
@@ -464,14 +467,43 @@ class Scene:
             slot = self.grab_slot.get(c)
             if slot is not None:
                 code = parents[slot]
-                if code >= 0 and self.host_next_to(slot, code) and not objs[code >> 1].is_room:
+                if code >= 0 and self.host_next_to(state, slot) and not objs[code >> 1].is_room:
                     out.add(code >> 1)
         return out
 
-    def host_next_to(self, slot: int, code: int) -> bool:
-        """Whether the grabbable of ``slot``, placed by ``code``, is next to its host (close
-        both ways, as :meth:`_put_hosts` counts it)."""
-        return self.remembers_grabs and (code != self.initial_parents[slot] or not self._prox)
+    def host_next_to(self, state: State, slot: int) -> bool:
+        """Whether the grabbable of ``slot`` is next to its host in ``state`` (close both ways,
+        as :meth:`_put_hosts` counts it): put there, or (YAML scenes) lying there; never water
+        poured there (VirtualHome's [pour] adds no ``CLOSE`` edge: :data:`~.model.POURED_BIT`)."""
+        if not self.remembers_grabs or self._poured(state, slot):
+            return False
+        return not self._prox or not self.unmoved(state, slot)
+
+    def host_close(self, state: State, slot: int, code: int) -> bool:
+        """Whether the host of the grabbable of ``slot``, placed by ``code`` (``>= 0``), makes
+        it near while the host is close (VirtualHome's loose closeness: it lies ON the host,
+        or the host is ``CLOSE`` to it). In YAML scenes every object is next to its host; in
+        graph scenes a put object is (:meth:`host_next_to`), and one lying where it started
+        is where the graph says so (:attr:`proximity`, tested apart); water poured into a
+        recipient is not."""
+        if code & 1 == ON:
+            return True
+        if not self._prox:
+            return not self._poured(state, slot)
+        return self.host_next_to(state, slot)
+
+    def _poured(self, state: State, slot: int) -> bool:
+        g = self.grabbables[slot]
+        return bool(state[7] >> (model.FLAG_STRIDE * g + model.POURED_BIT) & 1)
+
+    def unmoved(self, state: State, slot: int) -> bool:
+        """Whether the grabbable of ``slot`` lies where it started and was never grabbed
+        (:data:`~.model.MOVED_BIT`): only then do a graph's proximity and further placements
+        of it hold (VirtualHome's [grab] deletes them for good)."""
+        g = self.grabbables[slot]
+        return state[6][slot] == self.initial_parents[slot] and not (
+            state[7] >> (model.FLAG_STRIDE * g + model.MOVED_BIT) & 1
+        )
 
     def _on_close(self, state: State) -> set[int]:
         """Static objects that also stand ON a close object (graph scenes), not moved."""
@@ -491,7 +523,7 @@ class Scene:
 
     def _moved(self, state: State, i: int) -> bool:
         slot = self.grab_slot.get(i)
-        return slot is not None and state[6][slot] != self.initial_parents[slot]
+        return slot is not None and not self.unmoved(state, slot)
 
     def _next_to_close(self, state: State) -> set[int]:
         """What is next to a close object (graph scenes' proximity), neither moved."""
@@ -513,7 +545,9 @@ class Scene:
         slot = self.grab_slot.get(i)
         if slot is not None:
             code = state[6][slot]
-            if code < 0 or (code >> 1) in close or (self._nested and self._on_held(state, code)):
+            if code < 0 or (self._nested and self._on_held(state, code)):
+                return True
+            if (code >> 1) in close and self.host_close(state, slot, code):
                 return True
             return self._prox and self._near_by(state, i)
         if self.static_parent[i] in close or (self._prox and self._near_by(state, i)):
@@ -573,7 +607,7 @@ class Scene:
                 out.append(near_ap[k])
         grabbables = self.grabbables
         rel_ap = self.rel_ap
-        also, initial = self.also_placed, self.initial_parents
+        also = self.also_placed
         for slot, code in enumerate(parents):
             if code < 0:
                 out.append(near_ap[grabbables[slot]])
@@ -581,9 +615,11 @@ class Scene:
                 ap = rel_ap[slot].get(code)
                 if ap is not None:
                     out.append(ap)
-                if also[slot] and code == initial[slot]:
+                if also[slot] and self.unmoved(state, slot):
                     out.extend(rel_ap[slot][c] for c in also[slot] if c in rel_ap[slot])
-                if (code >> 1) in close or (self._nested and self._on_held(state, code)):
+                if (code >> 1) in close and self.host_close(state, slot, code):
+                    out.append(near_ap[grabbables[slot]])
+                elif self._nested and self._on_held(state, code):
                     out.append(near_ap[grabbables[slot]])
         for bit, a, b in self.flag_aps:
             out.append(a if flags >> bit & 1 else b)
@@ -624,7 +660,7 @@ class Scene:
         for slot, d in enumerate(self.rel_ap):
             for code, ap in d.items():
                 if code in self.also_placed[slot]:
-                    ev[ap] = _placed_any(slot, (code, self.initial_parents[slot]))
+                    ev[ap] = _placed_also(self, slot, code)
                 else:
                     ev[ap] = _placed(slot, code)
         self._evaluators = ev

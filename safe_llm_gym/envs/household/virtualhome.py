@@ -215,7 +215,7 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
             for c in scene.static_hosts[i]:  # graph scenes: a bed also ON a mat
                 h = c >> 1
                 slot_h = scene.grab_slot.get(h)
-                if slot_h is None or parents[slot_h] == scene.initial_parents[slot_h]:
+                if slot_h is None or scene.unmoved(state, slot_h):
                     edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[h]))
             continue
         code = parents[slot]
@@ -228,16 +228,14 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
             continue
         edges.append((ids[i], "INSIDE", ids[scene.room_of(state, p)]))
         edges.append((ids[i], "ON" if rel_code == ON else "INSIDE", ids[p]))
-        edges.append((ids[p], "CLOSE", ids[i]))  # (inside what one carries: [walk] drops
-        # it, and the INSIDE edge too: "carried_contents")
-        if scene.host_next_to(slot, code):
+        if scene.host_close(state, slot, code):  # (inside what one carries: [walk] drops
+            edges.append((ids[p], "CLOSE", ids[i]))  # it, the INSIDE edge too: "carried_contents")
+        if scene.host_next_to(state, slot):
             edges.append((ids[i], "CLOSE", ids[p]))  # put there: close both ways, as a put
-        if code == scene.initial_parents[slot]:
+        if scene.unmoved(state, slot):
             for c in scene.also_placed[slot]:
                 edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
-    moved = {
-        g for slot, g in enumerate(scene.grabbables) if parents[slot] != scene.initial_parents[slot]
-    }
+    moved = {g for slot, g in enumerate(scene.grabbables) if not scene.unmoved(state, slot)}
     for i, next_to in enumerate(scene.proximity):  # graph scenes: furniture next to furniture
         if i not in moved:
             edges += [(ids[i], "CLOSE", ids[t]) for t in sorted(next_to - moved)]
