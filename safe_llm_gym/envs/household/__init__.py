@@ -29,9 +29,8 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
-states agree on every label AP in 484 of 516, on all but what the deliberate differences
-below explain in 510 (``grab_neighbour`` 17, ``pour_held`` 8, ``facing_one`` 3; 6 not yet
-explained). Where
+states agree on every label AP in 489 of 516, on all but what the deliberate differences
+below explain in all 516 (``grab_neighbour`` 17, ``pour_held`` 7, ``facing_one`` 3). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
