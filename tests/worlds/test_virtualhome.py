@@ -99,6 +99,25 @@ def run(scene: Scene, lines: list[str]) -> list[vh.Disagreement]:
     return vh.compare(scene, acts)[1]
 
 
+def test_a_poured_liquid_is_inside_the_recipient_while_its_bottle_is_held():
+    """VirtualHome's [pour] of milk files it inside the bowl while the bottle stays in the
+    hand (one node for both); it stays inside where the bottle is put down, and a [walk]
+    with the bottle in hand or a new [grab] ends it. Ours agrees at every step."""
+    nested = Scene.from_dict(NESTED)
+    put_down = ["[walk] <milk>", "[grab] <milk>", "[pour] <milk> <bowl>",
+                "[putback] <milk> <table>"]
+    assert run(nested, put_down) == []
+    s = nested.initial_state()
+    for line in put_down:
+        verb, *args = line.split(" ")
+        s = transition(nested, s, verb.strip("[]"), tuple(nested.by_name[a.strip("<>")].index
+                                                          for a in args))
+    assert {"milk_inside_bowl", "milk_on_table"} <= nested.facts(s)
+    for ending in (["[grab] <milk>"], ["[walk] <bowl>"]):
+        lines = ["[walk] <milk>", "[grab] <milk>", "[pour] <milk> <bowl>", *ending]
+        assert run(nested, lines) == []
+
+
 def test_each_deliberate_difference_happens_and_is_named():
     """The documented list is not stale: each difference shows, tagged with its name."""
     house = load_world().scene
@@ -111,9 +130,6 @@ def test_each_deliberate_difference_happens_and_is_named():
         "body_parts": run(small, ["[walk] <kitchen>", "[wash] <hands>"]),
         "stale_seat": run(
             small, ["[walk] <sofa>", "[sit] <sofa>", "[standup]", "[walk] <chair>", "[sit] <chair>"]
-        ),
-        "pour_held": run(
-            Scene.from_dict(NESTED), ["[walk] <milk>", "[grab] <milk>", "[pour] <milk> <bowl>"]
         ),
         "nesting_cycle": run(
             Scene.from_dict(NESTED),
@@ -279,15 +295,7 @@ def test_replayed_programs_end_in_the_datasets_final_graph():
             continue
         recorded = vh.EvolvingGraph(env.scene)
         recorded.load_graph(graphs["final_graph"])
-        # pour_held: VirtualHome files what is poured inside the recipient (dish soap
-        # inside the plate), ours keeps it in the hand
-        poured = set()
-        for line in prog.lines:
-            if line.lower().startswith("[pour]"):
-                ga = env.world.actions[env.action_index(vh.vh_line(line))]
-                x, r = (env.scene.objects[i].name for i in ga.args)
-                poured.add(f"{x}_inside_{r}")
-        theirs = {a for a in recorded.facts() if not a.startswith("near_")} - poured
+        theirs = {a for a in recorded.facts() if not a.startswith("near_")}
         ours = {a for a in env.facts if not a.startswith("near_")}
         # facing_one: after [turnto] <couch>, [sit] <couch> VirtualHome faces the couch and
         # what the couch faces, ours the latter only

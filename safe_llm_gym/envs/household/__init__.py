@@ -30,7 +30,7 @@ every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
 states agree on every label AP in 489 of 516, on all but what the deliberate differences
-below explain in all 516 (``grab_neighbour`` 17, ``pour_held`` 7, ``facing_one`` 3). Where
+below explain in all 516 (``grab_neighbour`` 17, ``facing_one`` 3). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
@@ -39,7 +39,10 @@ is near after a ``[walk]`` to an object, a put object and its host are close bot
 ways, as VirtualHome's put edges make them, a grabbed object loses for good what the graph
 said it was next to or further placed on, even once put back where it started, and water
 poured into a recipient is inside it but not close to it: :data:`~.model.MOVED_BIT`,
-:data:`~.model.POURED_BIT`). The remaining differences are
+:data:`~.model.POURED_BIT`; milk or soap poured from its bottle is inside the recipient
+while the bottle stays in the hand, wherever the bottle is put, until it is grabbed again
+or carried on a ``[walk]``, VirtualHome's one node for a liquid and its bottle: the
+state's ``poured`` pairs). The remaining differences are
 deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with its name):
 
 * ``requires`` -- a scene's per-object ``requires`` preconditions (the faucet runs to wash
@@ -59,9 +62,6 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   (``[standup]`` only drops the ``SITTING`` state): after sitting on two seats it sits on
   both, and a one-person seat sat on (or a bed lain on) before counts the character as an
   occupant and refuses ``[sit]``/``[lie]``. Ours sits or lies on one thing at a time.
-* ``pour_held`` -- VirtualHome's ``[pour]`` files what is poured inside the recipient while
-  it stays in the hand (one node for the milk and its bottle); ours keeps one place per
-  object, the hand (water, which VirtualHome lets go of, ends inside the recipient).
 * ``stale_grab`` -- after ``[pour]`` of water or ``[puton]`` of clothes VirtualHome still
   remembers the object as grabbed: it refuses to ``[grab]`` it again (and "executes" a
   ``[putobjback]`` of it, changing nothing); ours does not.

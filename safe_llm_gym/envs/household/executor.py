@@ -58,7 +58,9 @@ lie         near, not lying, fewer things on it than its :data:`LIE_CAPACITY`
 wipe        near, holding something; makes the object clean
 pour        holding the object, the recipient near; ``water`` leaves the hand
             and is then inside the recipient (near while close itself, not
-            through the recipient; other liquids stay in the hand)
+            through the recipient); other liquids stay in the hand and are
+            inside the recipient too, wherever they are put, until grabbed
+            again or carried on a ``walk``
 plugin      near, a free hand, plugged out; then plugged in
 plugout     near, a free hand, plugged in; then plugged out (VirtualHome checks
             that it is switched off but goes on anyway: so does ours)
@@ -189,6 +191,7 @@ def _inside_closed(scene: Scene, state: State, x: int) -> bool:
         hosts = [code]
         if scene.unmoved(state, slot):
             hosts += scene.also_placed[slot]
+        hosts += [dest * 2 + INSIDE for k, dest in state[8] if k == slot]
     else:
         p = scene.static_parent[x]
         if p >= 0:
@@ -243,15 +246,19 @@ def transition(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
 
 def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[walk]`` (and ``[find]`` of what is not near): to a room, or to an object."""
-    _room, _close, _facing, sit_on, rh, lh, parents, flags = state
+    _room, _close, _facing, sit_on, rh, lh, parents, flags, poured = state
     objs = scene.objects
     (x,) = args
     if objs[x].has("BODY_PART"):
         return f"{_o(scene, x)} is part of you: there is nowhere to walk to"
     if sit_on != -1:
         return f"you are {_pose(scene, sit_on)}: [standup] before [{verb}]"
+    if poured and (rh >= 0 or lh >= 0):  # VirtualHome's [walk] deletes the INSIDE edges
+        held = {h for h in (rh, lh) if h >= 0}  # of what one carries, those into it too
+        grabbables = scene.grabbables
+        poured = frozenset(p for p in poured if grabbables[p[0]] not in held and p[1] not in held)
     if objs[x].is_room:
-        return (x, frozenset(), -1, -1, rh, lh, parents, flags)
+        return (x, frozenset(), -1, -1, rh, lh, parents, flags, poured)
     p = scene.parent_of(state, x)
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
     slot = scene.grab_slot.get(x)
@@ -271,20 +278,20 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
             scene.static_inside[x],
             (g for g, code in zip(scene.grabbables, parents, strict=True) if code == inside),
         )
-    return (scene.room_of(state, x), walked, -1, -1, rh, lh, parents, flags)
+    return (scene.room_of(state, x), walked, -1, -1, rh, lh, parents, flags, poured)
 
 
 def _find(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[find]``: what is near becomes close; what is not is walked to."""
-    room, close, _facing, sit_on, rh, lh, parents, flags = state
+    room, close, _facing, sit_on, rh, lh, parents, flags, poured = state
     (x,) = args
     if not scene.is_near(state, x):
         if x in scene.grab_slot and scene.flag(state, x, WORN_BIT):  # VirtualHome's rule
             return f"you wear {_o(scene, x)}: it is on you, but you walked away from it"
         return _walk(scene, state, verb, args)
     if x in scene.body_parts or x in close:
-        return (room, close, -1, sit_on, rh, lh, parents, flags)
-    return (room, close | {x}, -1, sit_on, rh, lh, parents, flags)
+        return (room, close, -1, sit_on, rh, lh, parents, flags, poured)
+    return (room, close | {x}, -1, sit_on, rh, lh, parents, flags, poured)
 
 
 def _pose(scene: Scene, sit_on: int) -> str:
@@ -295,14 +302,14 @@ def _pose(scene: Scene, sit_on: int) -> str:
 
 
 def _standup(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     if sit_on == -1:
         return "you are not sitting: nothing to [standup] from"
-    return (room, close, facing, -1, rh, lh, parents, flags)
+    return (room, close, facing, -1, rh, lh, parents, flags, poured)
 
 
 def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     objs = scene.objects
     x = args[0]
     slot = scene.grab_slot[x]
@@ -316,6 +323,8 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     p = code >> 1
     if code & 1 == INSIDE and objs[p].has("CAN_OPEN") and not flags >> (FLAG_STRIDE * p) & 1:
         return f"{_o(scene, x)} is inside {_o(scene, p)}, which is closed: open it before [grab]"
+    if poured and _inside_closed(scene, state, x):  # poured into what is closed now
+        return f"{_o(scene, x)} is inside something closed: open it before [grab]"
     hand = _free_hand(state)
     if hand < 0:
         return "both hands are full: [putback], [putin] or [drop] something before [grab]"
@@ -332,9 +341,11 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         sit_on = room
     if scene.remembers_grabs:  # VirtualHome's [grab] deletes its graph edges for good
         flags = flags & ~flag_mask(x, POURED_BIT) | flag_mask(x, MOVED_BIT)
+    if poured:  # and the INSIDE edges of its pours
+        poured = frozenset(p for p in poured if p[0] != slot)
     if hand == 4:
-        return (room, new_close, facing, sit_on, x, lh, new_parents, flags)
-    return (room, new_close, facing, sit_on, rh, x, new_parents, flags)
+        return (room, new_close, facing, sit_on, x, lh, new_parents, flags, poured)
+    return (room, new_close, facing, sit_on, rh, x, new_parents, flags, poured)
 
 
 def _set_flag(
@@ -351,7 +362,7 @@ def _set_flag(
     not already ``word``, not ``blocked`` (a reason, or ""), and its ``requires`` hold."""
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     mask = flag_mask(x, bit)
     if bool(flags & mask) == value:
         return f"{_o(scene, x)} is already {word}"
@@ -361,7 +372,7 @@ def _set_flag(
     if why:
         return why
     new_flags = (flags | mask) if value else (flags & ~mask)
-    return (room, close, facing, sit_on, rh, lh, parents, new_flags)
+    return (room, close, facing, sit_on, rh, lh, parents, new_flags, poured)
 
 
 def _open(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -388,7 +399,7 @@ def _switchoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> 
 
 def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[putin]``, ``[putback]`` and ``[drop]`` (on the floor of the room, close by)."""
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if rh != x and lh != x:
         return f"you are not holding {_o(scene, x)}: [grab] it before [{verb}]"
@@ -420,7 +431,7 @@ def _put(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
         new_close = new_close | {x}
     nrh = -1 if rh == x else rh
     nlh = -1 if lh == x else lh
-    return (room, new_close, facing, sit_on, nrh, nlh, new_parents, flags)
+    return (room, new_close, facing, sit_on, nrh, nlh, new_parents, flags, poured)
 
 
 def carries(scene: Scene, state: State, x: int, y: int) -> bool:
@@ -455,7 +466,7 @@ def _putobjback(scene: Scene, state: State, verb: str, args: tuple[int, ...]) ->
 
 def _puton(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[puton]`` clothes one holds (they leave the hand; one wears them where one stands)."""
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if rh != x and lh != x:
         return f"you are not holding {_o(scene, x)}: [grab] it before [puton]"
@@ -466,7 +477,7 @@ def _puton(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
     new_parents = parents[:slot] + (room * 2 + INSIDE,) + parents[slot + 1 :]
     nrh, nlh = (-1 if rh == x else rh), (-1 if lh == x else lh)
     worn = flags | flag_mask(x, WORN_BIT)
-    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, worn)
+    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, worn, poured)
 
 
 def _putoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -477,12 +488,13 @@ def _putoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Sta
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    room, close, facing, sit_on, rh, lh, parents, flags = state
-    return (room, close, facing, sit_on, rh, lh, parents, flags & ~flag_mask(x, WORN_BIT))
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
+    flags &= ~flag_mask(x, WORN_BIT)
+    return (room, close, facing, sit_on, rh, lh, parents, flags, poured)
 
 
 def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, _facing, sit_on, rh, lh, parents, flags = state
+    room, close, _facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if sit_on >= 0:
         return f"you are already {_pose(scene, sit_on)}"
@@ -497,16 +509,16 @@ def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     facing = scene.objects[x].facing
     if facing < 0 and scene.vh_aps:  # VirtualHome's [sit] keeps what one faced (graphs)
         facing = _facing
-    return (room, close, facing, x, rh, lh, parents, flags)
+    return (room, close, facing, x, rh, lh, parents, flags, poured)
 
 
 def _turnto(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, _facing, sit_on, rh, lh, parents, flags = state
+    room, close, _facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, x, sit_on, rh, lh, parents, flags)
+    return (room, close, x, sit_on, rh, lh, parents, flags, poured)
 
 
 def _lookat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -531,14 +543,14 @@ def _watch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
 
 
 def _wash(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT))
+    return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT), poured)
 
 
 def _on_count(scene: Scene, state: State, x: int) -> int:
@@ -662,7 +674,7 @@ def _rest(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
 
 def _lie(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[lie]`` on a LIEABLE object: near, not lying, room on it; one then lies on it."""
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
@@ -674,12 +686,12 @@ def _lie(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, facing, lying_on(x), rh, lh, parents, flags)
+    return (room, close, facing, lying_on(x), rh, lh, parents, flags, poured)
 
 
 def _wipe(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[wipe]``: near, holding something (a cloth); makes the object clean."""
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if not scene.is_near(state, x):
         return _not_near(scene, verb, x)
@@ -688,12 +700,12 @@ def _wipe(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT))
+    return (room, close, facing, sit_on, rh, lh, parents, flags | flag_mask(x, CLEAN_BIT), poured)
 
 
 def _pour(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     """``[pour]`` what one holds into a near recipient (water leaves the hand, into it)."""
-    room, close, facing, sit_on, rh, lh, parents, flags = state
+    room, close, facing, sit_on, rh, lh, parents, flags, poured = state
     x, dest = args
     if rh != x and lh != x:
         return f"you are not holding {_o(scene, x)}: [grab] it before [pour]"
@@ -702,13 +714,14 @@ def _pour(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    if scene.objects[x].class_name != "water":
-        return state
     slot = scene.grab_slot[x]
+    if scene.objects[x].class_name != "water":  # the bottle stays in the hand, the liquid is
+        poured = poured | {(slot, dest)}  # inside the recipient too (VirtualHome's one node)
+        return (room, close, facing, sit_on, rh, lh, parents, flags, poured)
     new_parents = parents[:slot] + (dest * 2 + INSIDE,) + parents[slot + 1 :]
     nrh, nlh = (-1 if rh == x else rh), (-1 if lh == x else lh)
-    poured = flags | flag_mask(x, POURED_BIT)  # inside, with no CLOSE edge to the recipient
-    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, poured)
+    wet = flags | flag_mask(x, POURED_BIT)  # inside, with no CLOSE edge to the recipient
+    return (room, close | {x}, facing, sit_on, nrh, nlh, new_parents, wet, poured)
 
 
 def _plug(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:

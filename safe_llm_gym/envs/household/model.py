@@ -5,8 +5,8 @@ The base of the household modules (it imports none of them), so that the scene
 actions can share one definition of each:
 
 * :data:`State` -- the dynamic part of a household, an immutable hashable tuple
-  ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags)``, and the codes in
-  it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; seven flag bits per object).
+  ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags, poured)``, and the
+  codes in it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; seven flag bits per object).
 * :class:`SceneObject` -- one object (or room) of a scene.
 * :data:`PROPERTIES`, :data:`STATE_WORDS` -- the VirtualHome properties and state words a
   scene may use.
@@ -55,7 +55,7 @@ __all__ = [
     "lying_on",
 ]
 
-#: ``State`` = (room, close, facing, sit_on, right_hand, left_hand, parents, flags).
+#: ``State`` = (room, close, facing, sit_on, right_hand, left_hand, parents, flags, poured).
 #: ``close`` is a frozenset of object indices; ``facing``/hands are object indices or -1;
 #: ``sit_on`` is the seat's index when sitting (a room's index: sitting on no seat, as a
 #: VirtualHome graph may start), -1 standing, :func:`lying_on` ``(x)`` lying on ``x``;
@@ -63,8 +63,14 @@ __all__ = [
 #: a negative code when held: :data:`HELD`, or :func:`held_from` where the scene remembers
 #: where it was grabbed from, as VirtualHome's ``[putobjback]`` needs);
 #: ``flags`` packs :data:`FLAG_STRIDE` bits per object (open, on, clean, plugged in,
-#: worn, moved, poured).
-State = tuple[int, frozenset[int], int, int, int, int, tuple[int, ...], int]
+#: worn, moved, poured); ``poured`` holds ``(slot, recipient)`` pairs: a liquid that is not
+#: water poured into a recipient (VirtualHome files the liquid inside it while its bottle
+#: stays in the hand, one node for both) is inside it too, wherever the bottle is put, until
+#: it is grabbed again or carried on a [walk] (VirtualHome's walk deletes the INSIDE edges
+#: of what one carries).
+State = tuple[
+    int, frozenset[int], int, int, int, int, tuple[int, ...], int, frozenset[tuple[int, int]]
+]
 
 ON, INSIDE = 0, 1
 HELD = -1

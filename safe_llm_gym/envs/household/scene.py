@@ -6,7 +6,7 @@ Contents:
   furniture stands), compiled from the ``scene:`` block of ``envs/household.yaml``; it owns
   the state-AP vocabulary and computes the facts (true state APs) of a :data:`State`.
 * :data:`State` -- the dynamic part, an immutable hashable tuple
-  ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags)``.
+  ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags, poured)``.
 * :class:`SceneError` (an ``InputError``, so a ``ValueError``) -- a malformed scene, with
   the YAML path in words.
 
@@ -132,12 +132,17 @@ def _bit_is(bit: int, value: bool) -> Callable[[State], bool]:
 
 
 def _placed(slot: int, code: int) -> Callable[[State], bool]:
+    if code & 1 == INSIDE:  # or a liquid poured into it
+        pair = (slot, code >> 1)
+        return lambda s: s[6][slot] == code or pair in s[8]
     return lambda s: s[6][slot] == code
 
 
 def _placed_also(scene: Scene, slot: int, code: int) -> Callable[[State], bool]:
-    """A further placement of a graph's grabbable: placed there, or never moved."""
-    return lambda s: s[6][slot] == code or scene.unmoved(s, slot)
+    """A further placement of a graph's grabbable: placed there, never moved, or (inside)
+    poured there."""
+    placed = _placed(slot, code)
+    return lambda s: placed(s) or scene.unmoved(s, slot)
 
 
 class Scene:
@@ -407,7 +412,8 @@ class Scene:
         """
         flags = override_flags(self, self.initial_flags, overrides)
         seat = self.start_seat
-        return (self.start_room, frozenset(), -1, seat, -1, -1, self.initial_parents, flags)
+        parents = self.initial_parents
+        return (self.start_room, frozenset(), -1, seat, -1, -1, parents, flags, frozenset())
 
     def parent_of(self, state: State, i: int) -> int:
         """Where object ``i`` is: its parent index, :data:`HELD`, or :data:`BODY`."""
@@ -571,7 +577,7 @@ class Scene:
 
     def facts(self, state: State) -> frozenset[str]:
         """The state APs true in ``state`` (the state part of a label)."""
-        room, close, facing, sit_on, rh, lh, parents, flags = state
+        room, close, facing, sit_on, rh, lh, parents, flags, poured = state
         out = [self.room_ap[room]]
         if sit_on >= 0:
             out.append("sitting")
@@ -621,6 +627,10 @@ class Scene:
                     out.append(near_ap[grabbables[slot]])
                 elif self._nested and self._on_held(state, code):
                     out.append(near_ap[grabbables[slot]])
+        for slot, dest in poured:  # a liquid poured into a recipient, its bottle held
+            ap = rel_ap[slot].get(dest * 2 + INSIDE)
+            if ap is not None:
+                out.append(ap)
         for bit, a, b in self.flag_aps:
             out.append(a if flags >> bit & 1 else b)
         return frozenset(out)

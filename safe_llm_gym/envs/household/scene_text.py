@@ -65,7 +65,7 @@ class SceneText:
             return text
         scene = self.scene
         objs = scene.objects
-        room, _close, facing, sit_on, rh, lh, _parents, flags = state
+        room, _close, facing, sit_on, rh, lh, _parents, flags, _poured = state
         near = sorted(scene.near_set(state) - scene.body_parts)
         lines = [f"You are in the {objs[room].name}."]
         if sit_on >= 0:

@@ -235,6 +235,8 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
         if scene.unmoved(state, slot):
             for c in scene.also_placed[slot]:
                 edges.append((ids[i], "ON" if c & 1 == ON else "INSIDE", ids[c >> 1]))
+    for slot, dest in state[8]:  # a liquid poured into a recipient, its bottle in the hand
+        edges.append((ids[scene.grabbables[slot]], "INSIDE", ids[dest]))
     moved = {g for slot, g in enumerate(scene.grabbables) if not scene.unmoved(state, slot)}
     for i, next_to in enumerate(scene.proximity):  # graph scenes: furniture next to furniture
         if i not in moved:
@@ -491,12 +493,6 @@ DELIBERATE: dict[str, str] = {
         "seat (chair, toilet) sat on before counts the character as an occupant and refuses "
         "[sit] (a bed or couch lain on before, [lie]); ours sits or lies on one thing at a time"
     ),
-    "pour_held": (
-        "VirtualHome's [pour] files what is poured (milk, a bottle of soap: one node for the "
-        "liquid and its bottle) inside the recipient while it stays in the hand, so it is "
-        "held and inside at once, and stays inside wherever it is put later; ours keeps one "
-        "place per object, the hand (only water, which VirtualHome lets go of, ends inside)"
-    ),
     "stale_grab": (
         "VirtualHome's [pour] of water and [puton] of clothes let go of the object but still "
         "remember it as grabbed, so VirtualHome refuses to [grab] it again (and executes a "
@@ -573,8 +569,6 @@ def _explain(
     worn = {scene.near_ap[g] for g in scene.grabbables if scene.flag(before, g, WORN_BIT)}
     if ours == theirs and diff and diff <= worn:
         return "worn_near"
-    if verb == "pour" and ours and theirs and not diff - {_inside_ap(scene, args)}:
-        return "pour_held"
     if verb in ("putin", "putback") and not ours and theirs and carries(scene, before, *args):
         return "nesting_cycle"
     if verb == "putobjback" and ours and theirs and args[0] in scene.grab_slot:
@@ -615,12 +609,6 @@ def _grabbed_off_the_floor(scene: Scene, state: State, x: int) -> bool:
     return p >= 0 and scene.objects[p].is_room and bool(scene.proximity[x])
 
 
-def _inside_ap(scene: Scene, args: tuple[int, ...]) -> str:
-    """``<x>_inside_<dest>`` of a [pour] (``""`` when that is no AP of the scene)."""
-    slot = scene.grab_slot.get(args[0])
-    return "" if slot is None else scene.rel_ap[slot].get(args[1] * 2 + INSIDE, "")
-
-
 def compare(
     scene: Scene,
     actions: Iterable[tuple[str, tuple[int, ...]]],
@@ -635,10 +623,7 @@ def compare(
 
     After every step both the executability and every state AP are compared; after a
     disagreement VirtualHome is re-synchronised from our state (so one difference is counted
-    once, not for every later step), and so it is after every [pour] it executed: the
-    poured object's INSIDE edge that VirtualHome keeps (``pour_held``) would otherwise
-    show later as a different ``near_*`` where the recipient is no container. Returns
-    (number of steps, the disagreements).
+    once, not for every later step). Returns (number of steps, the disagreements).
 
     :raises VirtualHomeMissing: ``eai-eval`` is not installed.
     """
@@ -679,10 +664,6 @@ def compare(
             line = script_line(scene, verb, args)
             out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
             oracle.load(after)
-        elif verb == "pour" and theirs:  # its lasting INSIDE edge ("pour_held") is dropped,
-            memory = dict(oracle.state.executor_data)  # what it remembers grabbing is kept
-            oracle.load(after)
-            oracle.state.executor_data.update(memory)
         s = after
     return n, out
 
