@@ -65,7 +65,7 @@ class SceneText:
             return text
         scene = self.scene
         objs = scene.objects
-        room, _close, facing, sit_on, rh, lh, _parents, flags, _poured = state
+        room, _close, facing, sit_on, rh, lh, _parents, flags, poured = state
         near = sorted(scene.near_set(state) - scene.body_parts)
         lines = [f"You are in the {objs[room].name}."]
         if sit_on >= 0:
@@ -86,6 +86,9 @@ class SceneText:
         if body:
             lines.append(("; ".join(body) + ".").capitalize())
         lines.append("Near you: " + (", ".join(objs[i].name for i in near) or "nothing") + ".")
+        for slot, dest in sorted(poured):  # milk poured from the bottle one holds
+            g = objs[scene.grabbables[slot]].name
+            lines.append(f"The {g} you poured is in the {objs[dest].name}.")
         per_room = self._grabbables_by_room(state)
         for r in scene.rooms:
             fixed = self._fixed(r, flags)
