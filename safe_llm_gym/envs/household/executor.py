@@ -186,12 +186,11 @@ def _inside_closed(scene: Scene, state: State, x: int) -> bool:
     hosts: list[int] = []
     if slot is not None:
         code = state[6][slot]
-        if code < 0:
-            return False
-        hosts = [code]
-        if scene.unmoved(state, slot):
-            hosts += scene.also_placed[slot]
-        hosts += [dest * 2 + INSIDE for k, dest in state[8] if k == slot]
+        hosts = [dest * 2 + INSIDE for k, dest in state[8] if k == slot]  # poured (held too)
+        if code >= 0:
+            hosts.append(code)
+            if scene.unmoved(state, slot):
+                hosts += scene.also_placed[slot]
     else:
         p = scene.static_parent[x]
         if p >= 0:
@@ -253,6 +252,10 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         return f"{_o(scene, x)} is part of you: there is nowhere to walk to"
     if sit_on != -1:
         return f"you are {_pose(scene, sit_on)}: [standup] before [{verb}]"
+    slot = scene.grab_slot.get(x)
+    # what a liquid walked to was poured into is close too (VirtualHome's walk makes what
+    # contains it close, before it deletes the INSIDE edges of what one carries)
+    into = [dest for k, dest in poured if k == slot] if poured and slot is not None else []
     if poured and (rh >= 0 or lh >= 0):  # VirtualHome's [walk] deletes the INSIDE edges
         held = {h for h in (rh, lh) if h >= 0}  # of what one carries, those into it too
         grabbables = scene.grabbables
@@ -261,7 +264,8 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         return (x, frozenset(), -1, -1, rh, lh, parents, flags, poured)
     p = scene.parent_of(state, x)
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
-    slot = scene.grab_slot.get(x)
+    if into:
+        walked = walked.union(into)
     if slot is None:  # and what else it stands on or in (VirtualHome's [walk])
         for h in (c >> 1 for c in scene.static_hosts[x]):
             slot_h = scene.grab_slot.get(h)
@@ -277,6 +281,7 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         walked = walked.union(
             scene.static_inside[x],
             (g for g, code in zip(scene.grabbables, parents, strict=True) if code == inside),
+            (scene.grabbables[k] for k, dest in poured if dest == x),
         )
     return (scene.room_of(state, x), walked, -1, -1, rh, lh, parents, flags, poured)
 
