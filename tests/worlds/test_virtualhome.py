@@ -139,8 +139,12 @@ def test_each_deliberate_difference_happens_and_is_named():
             ["[walk] <water>", "[grab] <water>", "[grab] <plate>", "[pour] <water> <plate>",
              "[walk] <bowl>"],
         ),
+        # the character walks away from the chair and back: VirtualHome's set of the
+        # chair's CLOSE targets keeps the box (26) it read first in the character's (2)
+        # home slot, ours builds it afresh with the character first
         "grab_neighbour": vh.compare(
-            *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
+            *_graph_acts(_chair_graph(), ["[walk] <chair>", "[walk] <lamp>", "[walk] <chair>",
+                                          "[grab] <chair>"])
         )[1],
         # (verbs: all, so the facing_ APs exist) VirtualHome faces the lamp and the TV
         "facing_one": run(
@@ -179,17 +183,87 @@ def _graph_acts(graph: dict, lines: list[str]) -> tuple[Scene, list[tuple[str, t
     return scene, acts
 
 
-def _chair_next_to_desk(lines: list[str]) -> tuple[Scene, list[tuple[str, tuple[int, ...]]]]:
-    """A graph scene where a grabbable chair stands on the floor next to a desk, and the
-    actions of ``lines`` (``[verb] <class>``) in it."""
-    graph = _graph(
-        [(1, "kitchen", [], []), (2, "character", [], []),
-         (10, "chair", ["GRABBABLE", "SITTABLE", "MOVABLE"], []),
-         (11, "desk", ["SURFACES"], []), (12, "lamp", ["HAS_SWITCH"], ["OFF"])],
-        [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1), (12, "INSIDE", 1),
-         (10, "CLOSE", 11), (11, "CLOSE", 10), (11, "CLOSE", 12), (12, "CLOSE", 11)],
+def _chair_graph(next_to: tuple[int, ...] = (26,), char: int = 2) -> dict:
+    """A graph where a grabbable chair (id 20) stands on the kitchen's floor next to boxes
+    (ids ``next_to``: the chair's ``CLOSE`` edges in that order), the first box next to a
+    lamp (999); ``char`` is the character's id."""
+    boxes = [(i, "box", ["SURFACES"], []) for i in next_to]
+    edges = [(char, "INSIDE", 1), (20, "INSIDE", 1), (999, "INSIDE", 1)]
+    edges += [(i, "INSIDE", 1) for i in next_to]
+    edges += [(20, "CLOSE", i) for i in next_to] + [(i, "CLOSE", 20) for i in next_to]
+    edges += [(next_to[0], "CLOSE", 999), (999, "CLOSE", next_to[0])]
+    return _graph(
+        [(1, "kitchen", [], []), (char, "character", [], []),
+         (20, "chair", ["GRABBABLE", "SITTABLE", "MOVABLE"], []),
+         (999, "lamp", ["HAS_SWITCH"], ["OFF"]), *boxes],
+        edges,
     )
-    return _graph_acts(graph, lines)
+
+
+def test_a_grab_off_the_floor_makes_one_close_to_what_virtualhome_picks():
+    """VirtualHome's [grab] of a chair on the floor makes the character close to the first
+    of the chair's CLOSE targets as a Python set iterates them: the box (16, home slot 0
+    of the set's 8 slots) before the character (2), and the character before a box (11);
+    ours picks the same, and what the box is next to (the lamp) is near in both."""
+    lines = ["[walk] <chair>", "[grab] <chair>"]
+    scene, s = _replay_agrees(_chair_graph((16,)), lines)
+    assert {"near_box", "near_lamp"} <= scene.facts(s)
+    scene, s = _replay_agrees(_chair_graph((11,)), lines)
+    assert not {"near_box", "near_lamp"} & scene.facts(s)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    ids=st.lists(st.integers(2, 600).filter(lambda i: i not in (20, 999)), min_size=2,
+                 max_size=12, unique=True),
+    via_box=st.booleans(),
+)
+def test_grab_neighbour_agrees_with_evolving_graph_whatever_the_ids(ids, via_box):
+    """Whatever the ids (so whatever collides in the set's hash table, and whatever size
+    the table grows to), ours is close after [grab] to what VirtualHome is: having walked
+    to the chair (the character's id first in the set) or to a box it is next to (the
+    character not in the chair's set), and from the export of our state too."""
+    char, *next_to = ids
+    graph = _chair_graph(tuple(next_to), char)
+    box = next(o.name for o in _graph_acts(graph, [])[0].objects if o.id == next_to[-1])
+    lines = [f"[walk] <{box}>" if via_box else "[walk] <chair>", "[grab] <chair>"]
+    scene, acts = _graph_acts(graph, lines)
+    _replay_agrees(graph, lines)
+    assert vh.compare(scene, acts)[1] == []
+
+
+#: the programs whose final states differed by ``grab_neighbour`` (a grab off the floor)
+#: while ours made one close to the grabbed thing only
+GRAB_PROGRAMS = (
+    "file102_2", "file1065_1", "file117_1", "file180_1", "file204_2", "file211_1",
+    "file241_1", "file287_2", "file363_1", "file416_2", "file442_2", "file474_2",
+    "file482_2", "file628_1", "file657_2", "file858_1", "file858_2",
+)
+
+
+@pytest.mark.slow
+def test_programs_that_grab_things_off_the_floor_agree_with_evolving_graph():
+    """Those programs on their own graphs: no [grab] disagrees, step by step, and the final
+    states agree on every label AP (file416_2 but for its [putobjback], not a grab)."""
+    from safe_llm_gym.envs.household.graph import read_env_graph, read_program, replay
+
+    pairs = [(t, g) for t, g in vh.program_pairs() if t.stem in GRAB_PROGRAMS]
+    assert len(pairs) == len(GRAB_PROGRAMS)
+    for txt, graphs in pairs:
+        prog, graph = read_program(txt), read_env_graph(graphs)
+        env = HouseholdEnv(task=txt.stem, scene=graph, goal={}, info_text=False)
+        env.reset()
+        acts = [env.world.actions[env.action_index(line)] for line in prog.lines]
+        dis = vh.compare(env.scene, [(a.verb, a.args) for a in acts], graph=graph)[1]
+        assert not [d for d in dis if d.line.startswith("[grab]")], (txt.name, dis)
+        if txt.stem == "file416_2":
+            continue
+        assert dis == [], (txt.name, dis)
+        assert replay(env, prog.lines)[0] == len(prog.lines)
+        oracle = vh.EvolvingGraph(env.scene)
+        oracle.load_graph(graph)
+        assert all(oracle.step_script(oracle.parse(vh.vh_line(li))) for li in prog.lines)
+        assert env.facts == oracle.facts(), txt.name
 
 
 @pytest.mark.slow

@@ -67,13 +67,15 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   itself (a self-``CLOSE`` edge its ``[grab]`` of something on the floor adds); ours finds
   them near from ``[puton]`` to the next ``[walk]``.
 * ``grab_neighbour`` -- VirtualHome's ``[grab]`` of a thing lying on nothing (a chair, a mat,
-  a remote control on the floor) makes the character close to one object it was next to,
-  the first of a Python set of node ids; ours makes it close to the grabbed thing only.
-  The set's order is deterministic (small ints hash to themselves) but it is the order of
-  a hash table that VirtualHome's edge lookups mutate and its state copies rebuild, so it
-  follows the whole history of the graph, not the scene: it is not reproduced. It is why
-  the final ``near_*`` APs of 17 of VirtualHome's programs differ
-  (``python bench/virtualhome.py``).
+  a remote control on the floor) makes the character close to the first of the thing's
+  ``CLOSE`` targets as a Python set of node ids iterates them (and so near that one's
+  neighbours). Ours picks the same (:meth:`~.scene.Scene.grab_neighbour`: a real set built
+  with the ids in the order VirtualHome's edge lookup inserts them, the character first
+  where it is close, then the graph's edge order, less what was moved). What is left is the
+  set's history, which ours does not keep: VirtualHome's set keeps its hash table across
+  walks and state copies, so after a ``[walk]`` away and back the character's id goes in
+  after the ids read before and may lose its slot to one of them; and a neighbour grabbed
+  and put back where it started has lost its ``CLOSE`` edges there, not in ours.
 * ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
   character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
   thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,

@@ -75,7 +75,9 @@ Which objects each verb is grounded for (the property it needs: ``read`` a READA
 are grounded in VirtualHome graph scenes only, so the benchmark's action space keeps its
 eighteen verbs. ``standup`` also ends lying; ``walk`` and ``find`` of what is not near are
 refused while sitting or lying. Grabbing a grabbable that others lie on or in (a plate, a
-basket) leaves them behind in the room, as VirtualHome's executor does.
+basket) leaves them behind in the room, as VirtualHome's executor does. Grabbing a thing
+makes one close to it and to what it lay on or in, or, lying on nothing in a graph scene,
+to the neighbour VirtualHome's executor picks (:meth:`~.scene.Scene.grab_neighbour`).
 
 Any verb also checks the object's ``requires`` entry for that verb (scene YAML).
 
@@ -326,6 +328,9 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         floor = scene.room_of(state, x) * 2 + INSIDE  # behind, in the room (VirtualHome's)
         new_parents = tuple(floor if c >= 0 and c >> 1 == x else c for c in new_parents)
     new_close = close | {x} if objs[p].is_room else close | {x, p}
+    if objs[p].is_room:  # and close to what VirtualHome finds it next to (graph scenes)
+        n = scene.grab_neighbour(state, x)
+        new_close = new_close if n < 0 else new_close | {n}
     if sit_on == x:  # grabbing the mat one sits on: still sitting, on nothing
         sit_on = room
     if hand == 4:

@@ -185,6 +185,7 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
         static_hosts=_static_hosts(g, static_parent),
         start_seat=_start_seat(g, start),
         verbs=frozenset(VERBS),
+        character_id=g.chars[0],
     )
 
 

@@ -165,6 +165,7 @@ class Scene:
         static_hosts: Sequence[Sequence[int]] | None = None,
         start_seat: int = -1,
         verbs: frozenset[str] | None = None,
+        character_id: int | None = None,
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -202,6 +203,13 @@ class Scene:
                 rev[t].add(i)
         #: the objects next to which each object is (the reverse of :attr:`proximity`)
         self.next_to_it: tuple[frozenset[int], ...] = tuple(frozenset(r) for r in rev)
+        #: :attr:`proximity` in the order it was given (a VirtualHome graph's edge order),
+        #: which :meth:`grab_neighbour` needs
+        self.next_to_order: tuple[tuple[int, ...], ...] = (
+            tuple(tuple(dict.fromkeys(x)) for x in proximity)
+            if proximity is not None
+            else ((),) * n
+        )
         self._prox = any(self.proximity)
         #: what the body parts are next to (a VirtualHome graph's hair CLOSE to the couch it
         #: lies on): near while the character is close to anything, as VirtualHome's [walk]
@@ -262,6 +270,11 @@ class Scene:
         #: whether held objects remember where they were grabbed from (``[putobjback]``):
         #: scenes with VirtualHome's verbs only, so the benchmark's states stay as they were
         self.remembers_grabs = verbs is not None
+        #: the character's VirtualHome id (a graph scene's ``character`` node; else one above
+        #: the largest object id, as exported graphs number it)
+        self.character_id = (
+            character_id if character_id is not None else max(o.id for o in self.objects) + 1
+        )
         self._build_vocabulary()
         self._build_evaluators()
         self._text = SceneText(self)
@@ -530,6 +543,63 @@ class Scene:
         if i in self.body_neighbours and state[1]:
             return True
         return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
+
+    def grab_neighbour(self, state: State, x: int) -> int:
+        """What VirtualHome's ``[grab]`` of ``x``, lying on nothing (its parent a room), also
+        makes the character close to (both ways): -1 for nothing (or the character itself).
+
+        VirtualHome (``GrabExecutor``, ``_find_first_node_from``) takes, before the grab's
+        changes, the first node of ``x``'s ``CLOSE`` targets that is not a room: the first
+        element of a Python ``set`` of node ids. Ints hash to themselves, so CPython
+        iterates the set in the order of its hash table's slots (an id's home slot is
+        ``id & (size - 1)``; a collision goes to the next free slot, so the id inserted
+        first keeps the home slot), and the table's size follows how many ids went in.
+        VirtualHome's set for ``x`` is the one its edge lookup builds: the new edges
+        first (``x CLOSE character``, which the ``[walk]``/``[find]`` that made ``x``
+        close added), then the graph's ``CLOSE`` targets in its edge order, less the
+        removed ones (a grabbed object loses all its ``CLOSE`` edges, both ways). Ours
+        builds a real Python ``set`` by inserting the same ids in the same order (the
+        character's id if ``x`` is close, then :attr:`next_to_order` of ``x`` less what
+        has been moved; nothing of it once ``x`` itself has been moved) and takes its first
+        element, so it yields what VirtualHome's yields as long as VirtualHome's set was
+        built that way (its state copies rebuild a set in iteration order, which keeps the
+        order unless ids were removed from it first: then the table may shrink and the
+        order change; that history is not kept, ``grab_neighbour`` in
+        :data:`~.virtualhome.DELIBERATE`). Scenes without proximity (YAML): always -1.
+
+        Example (a chair on the floor next to a box; the character, id 2, has walked to
+        it; the box first where its home slot comes before the character's, ``2 & 7``):
+            >>> from safe_llm_gym.envs.household.graph import scene_from_graph
+            >>> def graph(box):
+            ...     nodes = [(1, "kitchen", "Rooms", []), (2, "character", "Characters", []),
+            ...              (box, "box", "Furniture", []),
+            ...              (20, "chair", "Furniture", ["GRABBABLE"])]
+            ...     edges = [(2, "INSIDE", 1), (box, "INSIDE", 1), (20, "INSIDE", 1),
+            ...              (20, "CLOSE", box)]
+            ...     return {"nodes": [{"id": i, "class_name": c, "category": k,
+            ...                        "properties": p, "states": []} for i, c, k, p in nodes],
+            ...             "edges": [{"from_id": a, "relation_type": r, "to_id": b}
+            ...                       for a, r, b in edges]}
+            >>> def pick(box):
+            ...     scene = scene_from_graph(graph(box))
+            ...     chair = scene.by_name["chair"].index
+            ...     s = scene.initial_state()
+            ...     n = scene.grab_neighbour(s[:1] + (frozenset({chair}),) + s[2:], chair)
+            ...     return scene.objects[n].name if n >= 0 else n
+            >>> pick(16), pick(11)  # 16 & 7 == 0 before the character, 11 & 7 == 3 after
+            ('box', -1)
+        """
+        if not self._prox:
+            return -1
+        objs, moved = self.objects, self._moved
+        ids = {self.character_id: -1} if x in state[1] else {}
+        if not moved(state, x):
+            ids.update((objs[t].id, t) for t in self.next_to_order[x] if not moved(state, t))
+        table: set[int] = set()
+        for i in ids:  # one at a time, as VirtualHome's set.update does (set(dict) presizes)
+            table.add(i)
+        first = next(iter(table), None)
+        return -1 if first is None else ids[first]
 
     def flag(self, state: State, i: int, bit: int) -> bool:
         """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in) of object ``i``."""

@@ -125,8 +125,9 @@ def vh_line(line: str) -> str:
 
 
 def char_id(scene: Scene) -> int:
-    """The id the character gets in exported graphs: one above the largest object id."""
-    return max(o.id for o in scene.objects) + 1
+    """The id the character gets in exported graphs (:attr:`Scene.character_id`: a graph
+    scene's character keeps its id; else one above the largest object id)."""
+    return scene.character_id
 
 
 #: (state word if the flag is set, if clear, the property the object needs or "" for clean)
@@ -159,6 +160,9 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
     on or in something close near, as ours does). The character is ``CLOSE`` to the objects
     it is close to, to what it holds and to its body parts (both ways), ``FACING`` what it
     faces, ``ON`` its seat (state ``SITTING``); seats face what their ``facing`` names.
+    Graph scenes' furniture is ``CLOSE`` to what it is next to, in the graph's order, and the
+    character's edges come first: the order of an object's ``CLOSE`` targets is the order
+    :meth:`Scene.grab_neighbour` reads VirtualHome's set in.
     """
     cid = char_id(scene)
     nodes: list[dict[str, Any]] = [
@@ -180,7 +184,9 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
             "states": ["SITTING"] if state[3] >= 0 else ["LYING"] if is_lying(state[3]) else [],
         }
     )
-    edges = _object_edges(scene, state) + _character_edges(scene, state, cid)
+    # the character's edges first: an object's CLOSE targets then start with the character,
+    # as in VirtualHome's own set after a [walk] to it (Scene.grab_neighbour)
+    edges = _character_edges(scene, state, cid) + _object_edges(scene, state)
     edges += [
         (scene.objects[g].id, "ON", cid)
         for g in scene.grabbables
@@ -238,9 +244,9 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
     moved = {
         g for slot, g in enumerate(scene.grabbables) if parents[slot] != scene.initial_parents[slot]
     }
-    for i, next_to in enumerate(scene.proximity):  # graph scenes: furniture next to furniture
-        if i not in moved:
-            edges += [(ids[i], "CLOSE", ids[t]) for t in sorted(next_to - moved)]
+    for i, next_to in enumerate(scene.next_to_order):  # graph scenes: furniture next to
+        if i not in moved:  # furniture, in the graph's order
+            edges += [(ids[i], "CLOSE", ids[t]) for t in next_to if t not in moved]
     return edges
 
 
@@ -506,11 +512,16 @@ DELIBERATE: dict[str, str] = {
         "once taken off, and refuses [putobjback] of what one does not hold"
     ),
     "grab_neighbour": (
-        "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat, a picture "
-        "on the wall in its graphs) makes the character close to one object the grabbed one "
-        "was next to, the first of a Python set of node ids (an order that follows the "
-        "graph's whole history of edge lookups and copies), and so near that object's own "
-        "neighbours; ours makes the character close to the grabbed object only"
+        "VirtualHome's [grab] of an object that lies on nothing (a chair, a mat) makes the "
+        "character close to the first of the object's CLOSE targets as a Python set of node "
+        "ids iterates them; ours builds that set afresh (the character first if close, then "
+        "the graph's edge order, less what was moved) and picks the same, but VirtualHome's "
+        "set keeps its hash table across the character's walks and the state copies (after "
+        "a [walk] away and back, the character's id goes in after the ids read before and "
+        "may lose its slot to one of them), and a neighbour grabbed and put back where it "
+        "started has lost its CLOSE edges there (ours counts it as not moved); where such a "
+        "history changes the pick, VirtualHome is close to another neighbour (and near its "
+        "neighbours) than ours"
     ),
     "worn_near": (
         "VirtualHome finds the clothes one wears near while the character is close to "
@@ -612,9 +623,12 @@ def _carried(scene: Scene, state: State) -> frozenset[str]:
 
 
 def _grabbed_off_the_floor(scene: Scene, state: State, x: int) -> bool:
-    """Whether ``x`` lies on nothing (its parent is a room) and is next to something."""
-    p = scene.parent_of(state, x)
-    return p >= 0 and scene.objects[p].is_room and bool(scene.proximity[x])
+    """Whether ``x`` lies on nothing (its parent is a room) where it started, next to
+    something: where VirtualHome's set of its ``CLOSE`` targets may have a history that
+    :meth:`Scene.grab_neighbour` does not rebuild (``grab_neighbour``)."""
+    p, slot = scene.parent_of(state, x), scene.grab_slot[x]
+    at_start = state[6][slot] == scene.initial_parents[slot]
+    return p >= 0 and scene.objects[p].is_room and at_start and bool(scene.proximity[x])
 
 
 def _inside_ap(scene: Scene, args: tuple[int, ...]) -> str:
