@@ -29,8 +29,8 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
-states agree on every label AP in 484 of 516, on all but what the deliberate differences
-below explain in 510 (``grab_neighbour`` 17, ``pour_held`` 8, ``facing_one`` 3; 6 not yet
+states agree on every label AP in 500 of 516, on all but what the deliberate differences
+below explain in 510 (``pour_held`` 8, ``facing_one`` 3, ``grab_neighbour`` 0; 6 not yet
 explained). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
@@ -75,7 +75,9 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   set's history, which ours does not keep: VirtualHome's set keeps its hash table across
   walks and state copies, so after a ``[walk]`` away and back the character's id goes in
   after the ids read before and may lose its slot to one of them; and a neighbour grabbed
-  and put back where it started has lost its ``CLOSE`` edges there, not in ours.
+  and put back where it started has lost its ``CLOSE`` edges there, not in ours (tagged in
+  0 of the 516 programs and 0 of the 22,000 random steps: ``python bench/virtualhome.py
+  --steps 10000``; ``tests/worlds/test_virtualhome.py`` builds a walk away and back).
 * ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
   character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
   thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,
