@@ -78,7 +78,9 @@ Which objects each verb is grounded for (the property it needs: ``read`` a READA
 are grounded in VirtualHome graph scenes only, so the benchmark's action space keeps its
 eighteen verbs. ``standup`` also ends lying; ``walk`` and ``find`` of what is not near are
 refused while sitting or lying. Grabbing a grabbable that others lie on or in (a plate, a
-basket) leaves them behind in the room, as VirtualHome's executor does.
+basket) leaves them behind in the room, as VirtualHome's executor does. Grabbing a thing
+makes one close to it and to what it lay on or in, or, lying on nothing in a graph scene,
+to the neighbour VirtualHome's executor picks (:meth:`~.scene.Scene.grab_neighbour`).
 
 Any verb also checks the object's ``requires`` entry for that verb (scene YAML).
 
@@ -259,7 +261,9 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
     if poured and (rh >= 0 or lh >= 0):  # VirtualHome's [walk] deletes the INSIDE edges
         held = {h for h in (rh, lh) if h >= 0}  # of what one carries, those into it too
         grabbables = scene.grabbables
-        poured = frozenset(p for p in poured if grabbables[p[0]] not in held and p[1] not in held)
+        poured = frozenset(
+            pr for pr in poured if grabbables[pr[0]] not in held and pr[1] not in held
+        )
     if objs[x].is_room:
         return (x, frozenset(), -1, -1, rh, lh, parents, flags, poured)
     p = scene.parent_of(state, x)
@@ -342,12 +346,15 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         floor = scene.room_of(state, x) * 2 + INSIDE  # behind, in the room (VirtualHome's)
         new_parents = tuple(floor if c >= 0 and c >> 1 == x else c for c in new_parents)
     new_close = close | {x} if objs[p].is_room else close | {x, p}
+    if objs[p].is_room:  # and close to what VirtualHome finds it next to (graph scenes)
+        n = scene.grab_neighbour(state, x)
+        new_close = new_close if n < 0 else new_close | {n}
     if sit_on == x:  # grabbing the mat one sits on: still sitting, on nothing
         sit_on = room
     if scene.remembers_grabs:  # VirtualHome's [grab] deletes its graph edges for good
         flags = flags & ~flag_mask(x, POURED_BIT) | flag_mask(x, MOVED_BIT)
     if poured:  # and the INSIDE edges of its pours
-        poured = frozenset(p for p in poured if p[0] != slot)
+        poured = frozenset(pair for pair in poured if pair[0] != slot)
     if hand == 4:
         return (room, new_close, facing, sit_on, x, lh, new_parents, flags, poured)
     return (room, new_close, facing, sit_on, rh, x, new_parents, flags, poured)
