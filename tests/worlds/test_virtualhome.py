@@ -158,6 +158,11 @@ def test_each_deliberate_difference_happens_and_is_named():
         # the character walks away from the chair and back: VirtualHome's set of the
         # chair's CLOSE targets keeps the box (26) it read first in the character's (2)
         # home slot, ours builds it afresh with the character first
+        # the grab made one close to the box, no longer close after the walk: no-op there
+        "floor_putobjback": vh.compare(
+            *_graph_acts(_chair_graph((16,)), ["[walk] <chair>", "[grab] <chair>",
+                                               "[walk] <kitchen>", "[putobjback] <chair>"])
+        )[1],
         "grab_neighbour": vh.compare(
             *_graph_acts(_chair_graph(), ["[walk] <chair>", "[walk] <lamp>", "[walk] <chair>",
                                           "[grab] <chair>"])
@@ -500,3 +505,21 @@ def test_poured_water_is_inside_the_recipient_but_not_close_to_it():
     facts = scene.facts(s)
     assert "water_inside_glass" in facts and "near_glass" in facts
     assert "near_water" not in facts
+
+
+def test_an_unplugged_phone_does_not_switch_on_and_a_grabbed_mat_is_not_lain_on():
+    """VirtualHome refuses [switchon] of what is plugged out, and its [grab] of the mat one
+    lies on deletes the character's ON edge (lying, on nothing); ours agrees."""
+    graph = _graph(
+        [(1, "kitchen", [], []), (2, "character", [], []),
+         (10, "phone", ["GRABBABLE", "HAS_SWITCH", "HAS_PLUG"], ["OFF", "PLUGGED_OUT"]),
+         (11, "mat", ["GRABBABLE", "LIEABLE", "SURFACES"], [])],
+        [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1)],
+    )
+    scene, acts = _graph_acts(graph, ["[walk] <phone>", "[switchon] <phone>",
+                                      "[plugin] <phone>", "[switchon] <phone>"])
+    assert vh.compare(scene, acts, graph=graph) == (4, [])
+    s = transition(scene, scene.initial_state(), *acts[0])
+    assert "unplugged" in transition(scene, s, *acts[1])
+    _scene, s = _replay_agrees(graph, ["[walk] <mat>", "[lie] <mat>", "[grab] <mat>"])
+    assert "lying" in _scene.facts(s) and "lying_on_mat" not in _scene.facts(s)

@@ -79,6 +79,10 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   after the ids read before and may lose its slot to one of them (tagged in 0 of the 516
   programs and 0 of the 22,000 random steps: ``python bench/virtualhome.py --steps
   10000``; ``tests/worlds/test_virtualhome.py`` builds a walk away and back).
+* ``floor_putobjback`` -- VirtualHome's ``[putobjback]`` of a thing grabbed off the floor
+  puts it back ``CLOSE`` to what its ``[grab]`` made the character close to (a neighbour,
+  or the character itself), and once that is no longer close (after a ``[walk]``) changes
+  nothing, the thing staying in the hand; ours drops it on the floor where one stands.
 * ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
   character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
   thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,

@@ -24,7 +24,8 @@ find        the object is near (then it becomes close), else as ``walk``
 grab        GRABBABLE, near, not held, not inside something closed, a free hand
 open        CAN_OPEN, near, closed, not switched on, a free hand
 close       CAN_OPEN, near, open
-switchon    HAS_SWITCH, near, off (+ the object's ``requires``)
+switchon    HAS_SWITCH, near, off, not plugged out (graph scenes' plugs) (+ the
+            object's ``requires``)
 switchoff   HAS_SWITCH, near, on
 putin       holding the object, the container near, CONTAINERS, open if CAN_OPEN
 putback     holding the object, the surface near, SURFACES (graph scenes: also
@@ -351,6 +352,8 @@ def _grab(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         new_close = new_close if n < 0 else new_close | {n}
     if sit_on == x:  # grabbing the mat one sits on: still sitting, on nothing
         sit_on = room
+    elif sit_on == lying_on(x):  # or lies on: still lying, on nothing
+        sit_on = lying_on(room)
     if scene.remembers_grabs:  # VirtualHome's [grab] deletes its graph edges for good
         flags = flags & ~flag_mask(x, POURED_BIT) | flag_mask(x, MOVED_BIT)
     if poured:  # and the INSIDE edges of its pours
@@ -402,7 +405,11 @@ def _close(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Stat
 
 
 def _switchon(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    return _set_flag(scene, state, verb, args[0], ON_BIT, True, "on")
+    x = args[0]
+    blocked = ""
+    if scene.has_plug[x] and not scene.flag(state, x, PLUG_BIT):  # VirtualHome's rule
+        blocked = f"{_o(scene, x)} is unplugged: [plugin] it before [switchon]"
+    return _set_flag(scene, state, verb, x, ON_BIT, True, "on", blocked)
 
 
 def _switchoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:

@@ -515,6 +515,12 @@ DELIBERATE: dict[str, str] = {
         "may lose its slot to one of them); where such a history changes the pick, "
         "VirtualHome is close to another neighbour (and near its neighbours) than ours"
     ),
+    "floor_putobjback": (
+        "VirtualHome's [putobjback] of a thing grabbed off the floor puts it back CLOSE to "
+        "what its [grab] made the character close to (the grabbed thing's neighbour, or the "
+        "character itself), and where that is no longer close (after a [walk]) it changes "
+        "nothing and the thing stays in the hand; ours drops it on the floor where one stands"
+    ),
     "worn_near": (
         "VirtualHome finds the clothes one wears near while the character is close to "
         "itself, a self-CLOSE edge its [grab] of something on the floor next to the "
@@ -572,6 +578,9 @@ def _explain(
         return "body_parts"
     if verb in ("grab", "putobjback") and ours != theirs and remembered:
         return "stale_grab"
+    slot = scene.grab_slot.get(args[0]) if verb == "putobjback" else None
+    if slot is not None and before[6][slot] < 0 and held_origin(before[6][slot]) < 0:
+        return "floor_putobjback"
     if verb == "grab" and ours and theirs and _grabbed_off_the_floor(scene, before, args[0]):
         if all(a.startswith("near_") for a in diff):
             return "grab_neighbour"
