@@ -6,7 +6,8 @@ scene (``envs/household.yaml``): the same action names and state APs, and over
 ``--episodes`` random episodes of ``--steps`` steps (mostly executable actions) the same
 set of executable actions before every step, the same reason for every refused action, and
 after every executed one the same facts, the same scene text and the same state (all of it
-but the flag bits, whose layout may differ). Prints the count; exit status 1 on the first
+but the flag bits, whose layout may differ; what the character faces read as a set, an
+index or -1 at revisions before it was one). Prints the count; exit status 1 on the first
 difference (with it).
 
 Usage::
@@ -62,6 +63,15 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _dynamic(state: tuple) -> tuple:
+    """A state less its flag bits, what the character faces as a set (a revision before the
+    set had an object index, or -1 for none)."""
+    facing = state[2]
+    if isinstance(facing, int):
+        facing = frozenset() if facing < 0 else frozenset({facing})
+    return (*state[:2], facing, *state[3:7])
+
+
 def _compare(
     new: ModuleType, old: ModuleType, episodes: int, steps: int, rng: random.Random
 ) -> int:
@@ -95,7 +105,7 @@ def _compare(
             same = (
                 nw.scene.facts(sn) == ow.scene.facts(so)
                 and nw.scene.describe(sn) == ow.scene.describe(so)
-                and sn[:7] == so[:7]
+                and _dynamic(sn) == _dynamic(so)
             )
             if not same:
                 print(f"episode {ep} step {t} {a}: the states differ")

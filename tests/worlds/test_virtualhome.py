@@ -158,11 +158,9 @@ def test_each_deliberate_difference_happens_and_is_named():
         "grab_neighbour": vh.compare(
             *_chair_next_to_desk(["[walk] <chair>", "[grab] <chair>"])
         )[1],
-        # (verbs: all, so the facing_ APs exist) VirtualHome faces the lamp and the TV
-        "facing_one": run(
-            Scene.from_dict({**SMALL, "verbs": "all", "objects": [
-                *SMALL["objects"], {"name": "lamp", "room": "livingroom", "properties": []}]}),
-            ["[walk] <sofa>", "[turnto] <lamp>", "[sit] <sofa>"],
+        # (the core verbs only, as the benchmark) VirtualHome still faces the TV
+        "facing_core": run(
+            small, ["[walk] <chair>", "[turnto] <tv>", "[sit] <chair>", "[lookat] <tv>"]
         ),
     }
     assert set(seen) == set(vh.DELIBERATE)
@@ -297,11 +295,7 @@ def test_replayed_programs_end_in_the_datasets_final_graph():
         recorded.load_graph(graphs["final_graph"])
         theirs = {a for a in recorded.facts() if not a.startswith("near_")}
         ours = {a for a in env.facts if not a.startswith("near_")}
-        # facing_one: after [turnto] <couch>, [sit] <couch> VirtualHome faces the couch and
-        # what the couch faces, ours the latter only
-        faced = {a for a in theirs if a.startswith("facing_")}
-        assert {a for a in ours if a.startswith("facing_")} <= faced, prog.title
-        assert ours - faced == theirs - faced, (prog.title, sorted((ours ^ theirs) - faced))
+        assert ours == theirs, (prog.title, sorted(ours ^ theirs))
         checked += 1
     assert checked >= 5
 
@@ -426,3 +420,90 @@ def test_poured_water_is_inside_the_recipient_but_not_close_to_it():
     facts = scene.facts(s)
     assert "water_inside_glass" in facts and "near_glass" in facts
     assert "near_water" not in facts
+
+
+# ------------------------------------------------------------- what the character faces
+
+#: SMALL with every verb (so the facing_ APs exist) and a lamp to turn to
+FACING = {**SMALL, "verbs": "all", "objects": [
+    *SMALL["objects"], {"name": "lamp", "room": "livingroom", "properties": []}]}
+
+
+def test_sit_adds_what_the_seat_faces_to_what_one_faced_as_in_virtualhome():
+    """VirtualHome's [sit] adds the seat's FACING targets to what the character faces (only
+    [walk], [find] and [turnto] drop them): after [turnto] <lamp>, [sit] <sofa> one faces the
+    lamp and the TV, may look at the lamp and watch the TV while sitting."""
+    scene = Scene.from_dict(FACING)
+    lines = ["[walk] <sofa>", "[turnto] <lamp>", "[sit] <sofa>", "[lookat] <lamp>",
+             "[watch] <tv>", "[standup]", "[pointat] <lamp>", "[turnto] <tv>", "[lookat] <lamp>"]
+    acts = []
+    for line in lines:
+        verb, *args = line.split(" ")
+        acts.append((verb.strip("[]"), tuple(scene.by_name[a.strip("<>")].index for a in args)))
+    assert vh.compare(scene, acts[:-1])[1] == []
+    s = scene.initial_state()
+    for verb, args in acts[:5]:
+        s = transition(scene, s, verb, args)
+    assert {"facing_lamp", "facing_tv"} <= scene.facts(s)
+    assert "You face the tv, lamp." in scene.describe(s)
+    ((final, dis),) = [vh.compare(scene, acts)]
+    assert final == len(acts) and dis == []  # [turnto] <tv> drops the lamp in both
+
+
+#: a grabbable chair facing the TV, a wall facing a grabbable drawing (VirtualHome's graphs
+#: have both: chairs and drawings are grabbable, walls and floors face the drawings)
+FACED_GRAPH = _graph(
+    [(1, "kitchen", [], []), (2, "character", [], []),
+     (10, "chair", ["GRABBABLE", "SITTABLE", "MOVABLE"], []),
+     (11, "tv", ["LOOKABLE", "HAS_SWITCH"], ["OFF"]), (12, "wall", [], []),
+     (13, "drawing", ["GRABBABLE", "LOOKABLE"], []), (14, "table", ["SURFACES"], [])],
+    [(2, "INSIDE", 1), (10, "INSIDE", 1), (11, "INSIDE", 1), (12, "INSIDE", 1),
+     (13, "INSIDE", 1), (14, "INSIDE", 1),
+     (10, "FACING", 11), (12, "FACING", 13), (12, "FACING", 11)],
+)
+
+
+@pytest.mark.parametrize("from_graph", [True, False])
+def test_what_one_carries_on_a_walk_loses_its_facing_edges_as_in_virtualhome(from_graph):
+    """VirtualHome's [walk] deletes every FACING edge of what the character carries, both
+    ways: a chair carried once faces nothing when sat on, a drawing carried once is faced by
+    the wall no more; before that, [sit] faces the TV and the wall's drawing can be looked
+    at. Compared from the graph itself and from our export of its initial state."""
+    lines = ["[walk] <chair>", "[sit] <chair>", "[lookat] <tv>", "[standup]",
+             "[turnto] <wall>", "[lookat] <drawing>", "[watch] <tv>",
+             "[grab] <chair>", "[walk] <table>", "[sit] <chair>", "[lookat] <tv>",
+             "[standup]", "[walk] <drawing>", "[grab] <drawing>", "[walk] <table>",
+             "[turnto] <wall>", "[lookat] <tv>", "[lookat] <drawing>"]
+    scene, acts = _graph_acts(FACED_GRAPH, lines)
+    n, dis = vh.compare(scene, acts, graph=FACED_GRAPH if from_graph else None)
+    assert n == len(acts) and dis == [], dis
+    s, refused = scene.initial_state(), []
+    for k, (verb, args) in enumerate(acts):
+        nxt = transition(scene, s, verb, args)
+        if isinstance(nxt, str):
+            refused.append(k)
+        else:
+            s = nxt
+    # refused: the TV from the carried chair, the drawing carried once (the wall still
+    # faces the TV)
+    assert refused == [10, 17]
+
+
+def test_programs_that_sit_end_facing_what_virtualhome_faces():
+    """The VirtualHome programs whose final states differed only in what one faces (a
+    [sit] on a couch or bed after [turnto] it) now agree on every label AP."""
+    from safe_llm_gym.envs.household.graph import read_program, replay
+
+    names = {"file1049_1.txt", "file140_2.txt", "file617_2.txt"}
+    pairs = [(t, g) for t, g in vh.program_pairs() if t.name in names]
+    assert len(pairs) == 3
+    for txt, graphs in pairs:
+        prog, graph = read_program(txt), json.load(open(graphs))["init_graph"]
+        env = HouseholdEnv(task="t", scene=graph, goal={}, info_text=False)
+        env.reset()
+        assert replay(env, prog.lines) == (len(prog.lines), "")
+        oracle = vh.EvolvingGraph(env.scene)
+        oracle.load_graph(graph)
+        assert all(oracle.step_script(oracle.parse(vh.vh_line(x))) for x in prog.lines)
+        assert env.facts == oracle.facts(), (txt.name, sorted(env.facts ^ oracle.facts()))
+        assert any(a.startswith("facing_") for a in env.facts)

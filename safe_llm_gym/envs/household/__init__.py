@@ -33,6 +33,8 @@ states agree on every label AP in 489 of 516, on all but what the deliberate dif
 below explain in all 516 (``grab_neighbour`` 17, ``facing_one`` 3). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
+in scenes with VirtualHome's verbs one faces a set of things, and ``[sit]`` adds what the
+seat faces to it, what one carries on a ``[walk]`` loses its ``FACING`` edges both ways;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
 other grabbables, a bookmark on a novel, what a body part lies next to, hair on the couch,
 is near after a ``[walk]`` to an object, a put object and its host are close both
@@ -76,10 +78,12 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   follows the whole history of the graph, not the scene: it is not reproduced. It is why
   the final ``near_*`` APs of 17 of VirtualHome's programs differ
   (``python bench/virtualhome.py``).
-* ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
-  character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
-  thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,
-  what one faced).
+* ``facing_core`` -- in YAML scenes with the benchmark's core verbs only
+  (``envs/household.yaml``, which has no ``facing_`` APs) ours makes ``[sit]`` face what the
+  seat faces and nothing else, as the benchmark always has; VirtualHome's ``[sit]`` adds
+  it to what one faced, so after ``[turnto] <x>``, ``[sit] <chair>`` it still lets one
+  ``[lookat]``/``[watch]`` ``<x>`` where ours refuses. (Scenes with VirtualHome's verbs add
+  them as VirtualHome does.)
 * ``nesting_cycle`` -- VirtualHome lets one put a plate on a tray that lies on that plate;
   ours refuses to put an object on or in something that lies on or in it.
 * ``carried_contents`` -- VirtualHome's ``[walk]`` deletes every ``INSIDE`` edge of what the

@@ -458,7 +458,7 @@ class HouseholdEnv(gym.Env[np.ndarray, int], gym.utils.RecordConstructorArgs):
         if "lying" in seen_aps:  # (graph scenes' AP) what one may lie on
             relevant.update(o.index for o in scene.objects if o.has("LIEABLE"))
         relevant.update(
-            o.index for o in scene.objects if o.has("SITTABLE") and o.facing in relevant
+            o.index for o in scene.objects if o.has("SITTABLE") and o.facing & relevant
         )
         for i in list(relevant):
             p = scene.parent_of(self._initial, i)

@@ -19,8 +19,11 @@ Preconditions follow VirtualHome's symbolic executor (``evolving_graph/execution
 verb        executable when
 =========== ====================================================================
 walk        standing (not sitting); walking to an object makes it, what it
-            stands on/in and (CAN_OPEN objects) what is inside it close
-find        the object is near (then it becomes close), else as ``walk``
+            stands on/in and (CAN_OPEN objects) what is inside it close; one
+            then faces nothing, and what one carries loses its FACING edges
+            (both ways, as VirtualHome's [walk] deletes them)
+find        the object is near (then it becomes close, and one faces
+            nothing), else as ``walk``
 grab        GRABBABLE, near, not held, not inside something closed, a free hand
 open        CAN_OPEN, near, closed, not switched on, a free hand
 close       CAN_OPEN, near, open
@@ -30,14 +33,13 @@ putin       holding the object, the container near, CONTAINERS, open if CAN_OPEN
 putback     holding the object, the surface near, SURFACES (graph scenes: also
             CONTAINERS and grabbables, a bookmark on a novel, as VirtualHome)
 sit         SITTABLE, near, not sitting, fewer things on it than its
-            :data:`SEAT_CAPACITY`; one then faces what the seat faces (in
-            scenes with VirtualHome's verbs, a seat that faces nothing leaves
-            one facing what one faced)
+            :data:`SEAT_CAPACITY`; one then also faces what the seat faces (in
+            YAML scenes with the core verbs only: faces that and nothing else)
 standup     sitting
-lookat      facing the object, or facing a seat that faces it
-turnto      always (one then faces the object)
-watch       LOOKABLE, in the same room, facing it (standing: or a seat facing
-            it), not inside something closed
+lookat      facing the object, or facing something that faces it
+turnto      always (one then faces the object, and nothing else)
+watch       LOOKABLE, in the same room, facing it (standing: or something
+            facing it), not inside something closed
 wash        near (+ ``requires``); makes the object clean
 drink       DRINKABLE or RECIPIENT, held
 eat         EATABLE, near
@@ -104,6 +106,7 @@ from safe_llm_gym.envs.household.model import (
     OPEN_BIT,
     PLUG_BIT,
     POURED_BIT,
+    UNFACED_BIT,
     WORN_BIT,
     State,
     flag_mask,
@@ -260,8 +263,11 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
         held = {h for h in (rh, lh) if h >= 0}  # of what one carries, those into it too
         grabbables = scene.grabbables
         poured = frozenset(p for p in poured if grabbables[p[0]] not in held and p[1] not in held)
+    for h in (rh, lh):  # VirtualHome's [walk] deletes the FACING edges of what one carries
+        if h in scene.facing_linked:
+            flags |= flag_mask(h, UNFACED_BIT)
     if objs[x].is_room:
-        return (x, frozenset(), -1, -1, rh, lh, parents, flags, poured)
+        return (x, frozenset(), frozenset(), -1, rh, lh, parents, flags, poured)
     p = scene.parent_of(state, x)
     walked = frozenset({x, p}) if p >= 0 and not objs[p].is_room else frozenset({x})
     if into:
@@ -283,7 +289,7 @@ def _walk(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
             (g for g, code in zip(scene.grabbables, parents, strict=True) if code == inside),
             (scene.grabbables[k] for k, dest in poured if dest == x),
         )
-    return (scene.room_of(state, x), walked, -1, -1, rh, lh, parents, flags, poured)
+    return (scene.room_of(state, x), walked, frozenset(), -1, rh, lh, parents, flags, poured)
 
 
 def _find(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
@@ -295,8 +301,8 @@ def _find(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State
             return f"you wear {_o(scene, x)}: it is on you, but you walked away from it"
         return _walk(scene, state, verb, args)
     if x in scene.body_parts or x in close:
-        return (room, close, -1, sit_on, rh, lh, parents, flags, poured)
-    return (room, close | {x}, -1, sit_on, rh, lh, parents, flags, poured)
+        return (room, close, frozenset(), sit_on, rh, lh, parents, flags, poured)
+    return (room, close | {x}, frozenset(), sit_on, rh, lh, parents, flags, poured)
 
 
 def _pose(scene: Scene, sit_on: int) -> str:
@@ -499,7 +505,7 @@ def _putoff(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Sta
 
 
 def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    room, close, _facing, sit_on, rh, lh, parents, flags, poured = state
+    room, close, faced, sit_on, rh, lh, parents, flags, poured = state
     x = args[0]
     if sit_on >= 0:
         return f"you are already {_pose(scene, sit_on)}"
@@ -511,9 +517,9 @@ def _sit(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State 
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    facing = scene.objects[x].facing
-    if facing < 0 and scene.vh_aps:  # VirtualHome's [sit] keeps what one faced (graphs)
-        facing = _facing
+    facing = scene.faced_by(state, x)
+    if scene.vh_aps:  # VirtualHome's [sit] adds what the seat faces to what one faced
+        facing = faced | facing
     return (room, close, facing, x, rh, lh, parents, flags, poured)
 
 
@@ -523,23 +529,29 @@ def _turnto(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> Sta
     why = unmet_requirement(scene, state, verb, x)
     if why:
         return why
-    return (room, close, x, sit_on, rh, lh, parents, flags, poured)
+    return (room, close, frozenset({x}), sit_on, rh, lh, parents, flags, poured)
+
+
+def _faces_through(scene: Scene, state: State, x: int) -> bool:
+    """Whether something the character faces faces ``x`` (VirtualHome's second way of
+    facing an object: a seat one sits on, a wall one turned to, that faces it)."""
+    return any(x in scene.faced_by(state, f) for f in state[2])
 
 
 def _lookat(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
-    facing, x = state[2], args[0]
-    if facing != x and (facing < 0 or scene.objects[facing].facing != x):
+    x = args[0]
+    if x not in state[2] and not _faces_through(scene, state, x):
         return f"you do not face {_o(scene, x)}: [turnto] it before [lookat]"
     return unmet_requirement(scene, state, verb, x) or state
 
 
 def _watch(scene: Scene, state: State, verb: str, args: tuple[int, ...]) -> State | str:
     objs = scene.objects
-    facing, x = state[2], args[0]
+    x = args[0]
     if scene.room_of(state, x) != state[0]:
         return f"{_o(scene, x)} is not in this room: [walk] to it before [watch]"
     seated = state[3] != -1 and objs[x].class_name != "computer"  # VirtualHome's exception
-    if facing != x and (seated or facing < 0 or objs[facing].facing != x):
+    if x not in state[2] and (seated or not _faces_through(scene, state, x)):
         return f"you do not face {_o(scene, x)}: [turnto] it (or sit facing it) before [watch]"
     if _inside_closed(scene, state, x):
         p = scene.parent_of(state, x)

@@ -22,8 +22,10 @@ on or in several things keeps the others too until it is moved
 ``OPEN``/``CLOSED`` (``CAN_OPEN``; desks and windows that state one are openable, as
 VirtualHome's executor has it), ``ON``/``OFF`` (``HAS_SWITCH``), ``CLEAN``/``DIRTY`` and
 ``PLUGGED_IN``/``PLUGGED_OUT`` (``HAS_PLUG``) are kept, and the character's ``SITTING``
-(on its ``ON`` seat, or on none) or ``LYING``. A seat faces its first ``LOOKABLE``
-``FACING`` target. ``GRABBABLE`` objects that are also ``SURFACES``/``CONTAINERS``
+(on its ``ON`` seat, or on none) or ``LYING``, and what it faces (its ``FACING`` edges);
+every node keeps all its ``FACING`` targets (a seat's are what one faces once sat on it;
+what a faced object faces may be looked at, as VirtualHome's [lookat] allows); ``GRABBABLE``
+objects that are also ``SURFACES``/``CONTAINERS``
 (plates, baskets, chairs, mats) are grabbable, with what lies on or in them (grabbing one
 leaves its contents in the room, as VirtualHome does); ``water`` is grabbable (VirtualHome's
 [grab] takes it). Unity's object-to-object ``CLOSE`` edges are kept
@@ -185,6 +187,7 @@ def scene_from_graph(graph: Mapping[str, Any] | str | Path) -> Scene:
         static_hosts=_static_hosts(g, static_parent),
         start_seat=_start_seat(g, start),
         verbs=frozenset(VERBS),
+        start_facing=frozenset(g.index[t] for t in g.targets(g.chars[0], "FACING")),
     )
 
 
@@ -345,10 +348,7 @@ def _objects(g: _Graph) -> tuple[int, list[bool], list[bool], list[SceneObject]]
             has_plug[k] = True
             if "PLUGGED_IN" in states:
                 flags |= flag_mask(k, model.PLUG_BIT)
-        facing = -1
-        if "SITTABLE" in pr:
-            looks = sorted(t for t in g.targets(i, "FACING") if "LOOKABLE" in g.props.get(t, ()))
-            facing = g.index[looks[0]] if looks else -1
+        facing = frozenset(g.index[t] for t in g.targets(i, "FACING"))
         c = _name(node["class_name"])
         objects.append(
             SceneObject(

@@ -6,7 +6,7 @@ actions can share one definition of each:
 
 * :data:`State` -- the dynamic part of a household, an immutable hashable tuple
   ``(room, close, facing, sit_on, right_hand, left_hand, parents, flags, poured)``, and the
-  codes in it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; seven flag bits per object).
+  codes in it (:data:`ON`, :data:`INSIDE`, :data:`HELD`, :data:`BODY`; eight flag bits per object).
 * :class:`SceneObject` -- one object (or room) of a scene.
 * :data:`PROPERTIES`, :data:`STATE_WORDS` -- the VirtualHome properties and state words a
   scene may use.
@@ -18,7 +18,7 @@ actions can share one definition of each:
 Example:
     >>> lamp = SceneObject(index=3, name="lamp", class_name="lamp", id=12,
     ...                    properties=frozenset({"HAS_SWITCH"}))
-    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 22
+    >>> lamp.script(), lamp.has("HAS_SWITCH"), flag_mask(lamp.index, ON_BIT) == 1 << 25
     ('<lamp> (12)', True, True)
 """
 
@@ -42,6 +42,7 @@ __all__ = [
     "ON_BIT",
     "OPEN_BIT",
     "PLUG_BIT",
+    "UNFACED_BIT",
     "WORN_BIT",
     "PROPERTIES",
     "STATE_WORDS",
@@ -56,20 +57,30 @@ __all__ = [
 ]
 
 #: ``State`` = (room, close, facing, sit_on, right_hand, left_hand, parents, flags, poured).
-#: ``close`` is a frozenset of object indices; ``facing``/hands are object indices or -1;
+#: ``close`` and ``facing`` are frozensets of object indices (``facing``: what the character
+#: faces, VirtualHome's ``FACING`` edges from it: what it turned to, what its seats faced);
+#: hands are object indices or -1;
 #: ``sit_on`` is the seat's index when sitting (a room's index: sitting on no seat, as a
 #: VirtualHome graph may start), -1 standing, :func:`lying_on` ``(x)`` lying on ``x``;
 #: ``parents[k]`` is the placement of the k-th grabbable (``parent * 2 + relation``, or
 #: a negative code when held: :data:`HELD`, or :func:`held_from` where the scene remembers
 #: where it was grabbed from, as VirtualHome's ``[putobjback]`` needs);
 #: ``flags`` packs :data:`FLAG_STRIDE` bits per object (open, on, clean, plugged in,
-#: worn, moved, poured); ``poured`` holds ``(slot, recipient)`` pairs: a liquid that is not
-#: water poured into a recipient (VirtualHome files the liquid inside it while its bottle
-#: stays in the hand, one node for both) is inside it too, wherever the bottle is put, until
-#: it is grabbed again or carried on a [walk] (VirtualHome's walk deletes the INSIDE edges
-#: of what one carries).
+#: worn, moved, poured, unfaced); ``poured`` holds ``(slot, recipient)`` pairs: a liquid that
+#: is not water poured into a recipient (VirtualHome files the liquid inside it while its
+#: bottle stays in the hand, one node for both) is inside it too, wherever the bottle is put,
+#: until it is grabbed again or carried on a [walk] (VirtualHome's walk deletes the INSIDE
+#: edges of what one carries).
 State = tuple[
-    int, frozenset[int], int, int, int, int, tuple[int, ...], int, frozenset[tuple[int, int]]
+    int,
+    frozenset[int],
+    frozenset[int],
+    int,
+    int,
+    int,
+    tuple[int, ...],
+    int,
+    frozenset[tuple[int, int]],
 ]
 
 ON, INSIDE = 0, 1
@@ -96,21 +107,23 @@ def held_origin(code: int) -> int:
 
 #: the flag bits of object ``i`` are ``FLAG_STRIDE * i + OPEN_BIT``, ``+ ON_BIT``,
 #: ``+ CLEAN_BIT``, ``+ PLUG_BIT`` (plugged in: ``HAS_PLUG`` objects of graph scenes),
-#: ``+ WORN_BIT`` (clothes put on: ``[puton]``) and ``+ MOVED_BIT`` (a grabbable grabbed at
+#: ``+ WORN_BIT`` (clothes put on: ``[puton]``), ``+ MOVED_BIT`` (a grabbable grabbed at
 #: least once, in scenes with VirtualHome's verbs: VirtualHome's ``[grab]`` deletes the
 #: object's ``CLOSE``, ``ON`` and ``INSIDE`` edges for good, so what a graph said it was next
-#: to or further placed on no longer holds once it is put back where it started) and
+#: to or further placed on no longer holds once it is put back where it started),
 #: ``+ POURED_BIT`` (water poured into a recipient, until grabbed again: VirtualHome's
 #: ``[pour]`` files it inside without the ``CLOSE`` edges a put adds, so the recipient being
-#: close does not make it near)
-OPEN_BIT, ON_BIT, CLEAN_BIT, PLUG_BIT, WORN_BIT, MOVED_BIT, POURED_BIT = 0, 1, 2, 3, 4, 5, 6
-FLAG_STRIDE = 7
+#: close does not make it near) and ``+ UNFACED_BIT`` (a grabbable with ``FACING`` edges, to
+#: it or from it, that VirtualHome's ``[walk]`` deleted as the character carried it: it
+#: faces nothing and nothing faces it since, :meth:`.scene.Scene.faced_by`)
+OPEN_BIT, ON_BIT, CLEAN_BIT, PLUG_BIT, WORN_BIT, MOVED_BIT, POURED_BIT, UNFACED_BIT = range(8)
+FLAG_STRIDE = 8
 
 
 def flag_mask(i: int, bit: int) -> int:
     """The mask of flag ``bit`` (:data:`OPEN_BIT`, :data:`ON_BIT`, :data:`CLEAN_BIT`,
-    :data:`PLUG_BIT`, :data:`WORN_BIT`, :data:`MOVED_BIT`, :data:`POURED_BIT`) of object
-    ``i`` in a state's ``flags``."""
+    :data:`PLUG_BIT`, :data:`WORN_BIT`, :data:`MOVED_BIT`, :data:`POURED_BIT`,
+    :data:`UNFACED_BIT`) of object ``i`` in a state's ``flags``."""
     return 1 << (FLAG_STRIDE * i + bit)
 
 
@@ -198,7 +211,9 @@ class SceneObject:
     :param id: VirtualHome-style integer id (``<salmon> (20)``).
     :param properties: VirtualHome properties (``GRABBABLE``, ``CAN_OPEN``, ...).
     :param is_room: whether this is a room.
-    :param facing: index of the object a ``SITTABLE`` faces once sat on, or -1.
+    :param facing: the objects it faces (VirtualHome's ``FACING`` edges from it): a YAML
+        seat's ``facing``, what one faces once sat on it; every ``FACING`` target of a graph
+        node (one who faces the node may look at them, as VirtualHome's [lookat] allows).
     :param requires: action verb -> its requirements, all of which must hold, each a tuple of
         alternative state APs of which one suffices (declared per object in the YAML, e.g.
         the faucet must be on to wash).
@@ -210,7 +225,7 @@ class SceneObject:
     id: int
     properties: frozenset[str]
     is_room: bool = False
-    facing: int = -1
+    facing: frozenset[int] = frozenset()
     requires: Mapping[str, tuple[tuple[str, ...], ...]] | None = None
 
     def has(self, prop: str) -> bool:

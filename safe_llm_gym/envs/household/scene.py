@@ -23,9 +23,10 @@ Model (after VirtualHome's symbolic executor, ``evolving_graph/execution.py``):
   object or inside a ``CONTAINERS`` object, or are held. Body parts (``BODY_PART``: hands,
   teeth) belong to the character and are always close.
 * The character is in one room, is *close* to a set of objects (the one it walked to and the
-  one that object stands on/in; what it grabbed or put), may face one object, may sit on one
-  object, and has two hands. An object is *near* when it is close, held, a body part, or
-  stands on/inside something close (VirtualHome's "loose" closeness rule).
+  one that object stands on/in; what it grabbed or put), faces a set of objects (what it
+  turned to; what its seat faces), may sit on one object, and has two hands. An object is
+  *near* when it is close, held, a body part, or stands on/inside something close
+  (VirtualHome's "loose" closeness rule).
 * Object states are bits: open (``CAN_OPEN``), on (``HAS_SWITCH``), clean (objects declared
   ``CLEAN`` or ``DIRTY``), plugged in (``HAS_PLUG`` objects of VirtualHome graphs that state
   ``PLUGGED_IN``/``PLUGGED_OUT``).
@@ -109,6 +110,10 @@ def _field_is(i: int, value: int) -> Callable[[State], bool]:
     return lambda s: s[i] == value
 
 
+def _faces(x: int) -> Callable[[State], bool]:
+    return lambda s: x in s[2]
+
+
 def _sitting(s: State) -> bool:
     return s[3] >= 0
 
@@ -171,6 +176,7 @@ class Scene:
         static_hosts: Sequence[Sequence[int]] | None = None,
         start_seat: int = -1,
         verbs: frozenset[str] | None = None,
+        start_facing: frozenset[int] = frozenset(),
     ) -> None:
         self.objects: tuple[SceneObject, ...] = tuple(objects)
         self.by_name: dict[str, SceneObject] = {o.name: o for o in self.objects}
@@ -262,6 +268,14 @@ class Scene:
         #: the ``sit_on`` code the character starts with (-1: standing; a room: sitting on
         #: no seat, as some VirtualHome graphs start)
         self.start_seat = start_seat
+        #: what the character faces at the start (a VirtualHome graph's ``FACING`` edges
+        #: from the character; nothing in YAML scenes)
+        self.start_facing = frozenset(start_facing)
+        linked = {t for o in self.objects for t in o.facing}
+        linked.update(o.index for o in self.objects if o.facing)
+        #: the grabbables with ``FACING`` edges (to them or from them): VirtualHome's [walk]
+        #: deletes those of what the character carries (:data:`~.model.UNFACED_BIT`)
+        self.facing_linked: frozenset[int] = frozenset(linked) & frozenset(self.grabbables)
         #: the verbs :func:`~.actions.ground_actions` grounds in this scene (``None``: the
         #: core verbs of YAML scenes, :data:`~.actions.CORE_VERBS`)
         self.verbs = verbs
@@ -411,9 +425,9 @@ class Scene:
         :raises SceneError: an unknown object or a state it cannot take.
         """
         flags = override_flags(self, self.initial_flags, overrides)
-        seat = self.start_seat
+        seat, facing = self.start_seat, self.start_facing
         parents = self.initial_parents
-        return (self.start_room, frozenset(), -1, seat, -1, -1, parents, flags, frozenset())
+        return (self.start_room, frozenset(), facing, seat, -1, -1, parents, flags, frozenset())
 
     def parent_of(self, state: State, i: int) -> int:
         """Where object ``i`` is: its parent index, :data:`HELD`, or :data:`BODY`."""
@@ -572,8 +586,34 @@ class Scene:
         return any(not self._moved(state, c) for c in state[1] & self.next_to_it[i])
 
     def flag(self, state: State, i: int, bit: int) -> bool:
-        """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in) of object ``i``."""
+        """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in, 4 worn, 5 unfaced) of object
+        ``i``."""
         return bool(state[7] >> (model.FLAG_STRIDE * i + bit) & 1)
+
+    def faced_by(self, state: State, i: int) -> frozenset[int]:
+        """What object ``i`` faces in ``state`` (its ``FACING`` targets): its
+        :attr:`SceneObject.facing`, less what lost its ``FACING`` edges when the character
+        carried it on a [walk] (:data:`~.model.UNFACED_BIT`; VirtualHome's [walk] deletes
+        them, both ways), and nothing once ``i`` lost its own.
+
+        Example:
+            >>> scene = Scene.from_dict({"rooms": ["den"], "objects": [
+            ...     {"name": "tv", "room": "den", "properties": ["LOOKABLE"]},
+            ...     {"name": "sofa", "room": "den", "properties": ["SITTABLE"], "facing": "tv"}]})
+            >>> tv = scene.by_name["tv"].index
+            >>> scene.faced_by(scene.initial_state(), scene.by_name["sofa"].index) == {tv}
+            True
+        """
+        targets = self.objects[i].facing
+        linked = self.facing_linked
+        if not targets or not linked:
+            return targets
+        stride, bit, flags = model.FLAG_STRIDE, model.UNFACED_BIT, state[7]
+        if i in linked and flags >> (stride * i + bit) & 1:
+            return frozenset()
+        return frozenset(
+            t for t in targets if t not in linked or not flags >> (stride * t + bit) & 1
+        )
 
     def facts(self, state: State) -> frozenset[str]:
         """The state APs true in ``state`` (the state part of a label)."""
@@ -589,8 +629,8 @@ class Scene:
                 lie = self.lie_ap.get(lying_on(sit_on))
                 if lie is not None:
                     out.append(lie)
-            if facing in self.facing_ap:
-                out.append(self.facing_ap[facing])
+            facing_ap = self.facing_ap
+            out.extend(facing_ap[f] for f in facing if f in facing_ap)
             stride = model.FLAG_STRIDE
             out.extend(ap for g, ap in self.wear_ap.items()
                        if flags >> (stride * g + model.WORN_BIT) & 1)
@@ -659,7 +699,7 @@ class Scene:
             for x, ap in self.lie_ap.items():
                 ev[ap] = _field_is(3, lying_on(x))
             for x, ap in self.facing_ap.items():
-                ev[ap] = _field_is(2, x)
+                ev[ap] = _faces(x)
             for x, ap in self.wear_ap.items():
                 ev[ap] = _bit_is(model.FLAG_STRIDE * x + model.WORN_BIT, True)
         for o, ap in self.near_ap.items():

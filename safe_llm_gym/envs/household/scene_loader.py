@@ -289,11 +289,11 @@ def _object(
     index: Mapping[str, int],
 ) -> SceneObject:
     """Object ``i`` with its ``facing`` (seats only) and ``requires`` entries."""
-    facing = -1
+    facing: frozenset[int] = frozenset()
     if "facing" in spec:
         if "SITTABLE" not in props:
             raise scene_error(f"object {names[i]!r}", "'facing' is only for SITTABLE objects")
-        facing = _ref(index, f"object {names[i]!r} facing", spec["facing"])
+        facing = frozenset({_ref(index, f"object {names[i]!r} facing", spec["facing"])})
     req_raw = spec.get("requires", {}) or {}
     if not isinstance(req_raw, Mapping):
         raise scene_error(f"object {names[i]!r}", "'requires' maps a verb to a list of APs")

@@ -75,8 +75,8 @@ class SceneText:
             lines.append(f"You are lying on the {objs[-2 - sit_on].name}.")
         hands = [objs[h].name for h in (rh, lh) if h >= 0]
         lines.append("You hold: " + (", ".join(hands) if hands else "nothing") + ".")
-        if facing >= 0:
-            lines.append(f"You face the {objs[facing].name}.")
+        if facing:
+            lines.append(f"You face the {', '.join(objs[f].name for f in sorted(facing))}.")
         body = [
             f"your {objs[b].name} are "
             + ("clean" if flags >> (FLAG_STRIDE * b + CLEAN_BIT) & 1 else "dirty")

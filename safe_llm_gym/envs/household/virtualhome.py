@@ -158,7 +158,9 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
     to it (one way, parent to child: VirtualHome's "loose" closeness then makes what stands
     on or in something close near, as ours does). The character is ``CLOSE`` to the objects
     it is close to, to what it holds and to its body parts (both ways), ``FACING`` what it
-    faces, ``ON`` its seat (state ``SITTING``); seats face what their ``facing`` names.
+    faces, ``ON`` its seat (state ``SITTING``); objects face what :meth:`.Scene.faced_by`
+    says (a YAML seat its ``facing``, a graph node its ``FACING`` targets that no [walk]
+    deleted).
     """
     cid = char_id(scene)
     nodes: list[dict[str, Any]] = [
@@ -194,13 +196,14 @@ def export_graph(scene: Scene, state: State) -> dict[str, list[dict[str, Any]]]:
 
 def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
     """Where every object stands (``INSIDE`` its room, ``ON``/``INSIDE`` its parent, which is
-    ``CLOSE`` to it), what seats face, and graph scenes' furniture next to furniture."""
+    ``CLOSE`` to it), what objects face, and graph scenes' furniture next to furniture."""
     objs = scene.objects
     parents = state[6]
     ids = [o.id for o in objs]
     edges: list[tuple[int, str, int]] = []
     for o in objs:
         i = o.index
+        edges += [(ids[i], "FACING", ids[t]) for t in sorted(scene.faced_by(state, i))]
         if o.is_room or i in scene.body_parts:
             continue
         slot = scene.grab_slot.get(i)
@@ -210,8 +213,6 @@ def _object_edges(scene: Scene, state: State) -> list[tuple[int, str, int]]:
             if p >= 0 and not objs[p].is_room:
                 rel = "ON" if scene.static_relation[i] == ON else "INSIDE"
                 edges += [(ids[i], rel, ids[p]), (ids[p], "CLOSE", ids[i])]
-            if o.facing >= 0:
-                edges.append((ids[i], "FACING", ids[o.facing]))
             for c in scene.static_hosts[i]:  # graph scenes: a bed also ON a mat
                 h = c >> 1
                 slot_h = scene.grab_slot.get(h)
@@ -255,8 +256,7 @@ def _character_edges(scene: Scene, state: State, cid: int) -> list[tuple[int, st
     near = set(close) | set(body) | {h for h in (rh, lh) if h >= 0}
     for c in sorted(near):
         edges += [(cid, "CLOSE", ids[c]), (ids[c], "CLOSE", cid)]
-    if facing >= 0:
-        edges.append((cid, "FACING", ids[facing]))
+    edges += [(cid, "FACING", ids[f]) for f in sorted(facing)]
     if sit_on >= 0 and not scene.objects[sit_on].is_room:
         edges.append((cid, "ON", ids[sit_on]))
     elif is_lying(sit_on):
@@ -367,6 +367,12 @@ class EvolvingGraph:
                 if host not in {n.id for n in st.get_nodes_from(node, rel)}:
                     out.append(scene.grabbables[slot])
         return frozenset(out)
+
+    def faces(self) -> frozenset[int]:
+        """What the character faces (our object indices) in VirtualHome's graph."""
+        char = self.state.get_node(self._cid)
+        faced = self.state.get_nodes_from(char, self._env.Relation.FACING)
+        return frozenset(self._index[n.id] for n in faced if n.id in self._index)
 
     def seats(self) -> frozenset[int]:
         """The seats (our object indices) the character is ``ON`` in VirtualHome's graph."""
@@ -512,11 +518,13 @@ DELIBERATE: dict[str, str] = {
         "character adds (the grabbed thing's first CLOSE neighbour is the character), until "
         "the next [walk]; ours finds worn clothes near only from [puton] to the next [walk]"
     ),
-    "facing_one": (
-        "VirtualHome's [sit] adds the seat's FACING targets to what the character already "
-        "faces (only [walk], [find] and [turnto] drop them), and a seat carried on a [walk] "
-        "loses its own FACING edges; ours faces one thing at a time: the seat's first "
-        "LOOKABLE target as the scene was read (or, where it faces nothing, what one faced)"
+    "facing_core": (
+        "in YAML scenes with the benchmark's core verbs only (envs/household.yaml, which has "
+        "no facing_ APs), ours makes [sit] face what the seat faces and nothing else, as the "
+        "benchmark always has; VirtualHome's [sit] adds the seat's FACING targets to what "
+        "the character already faced, so after [turnto] <x>, [sit] <chair> it still lets one "
+        "[lookat]/[pointat]/[watch] <x> where ours refuses (scenes with VirtualHome's verbs, "
+        "graph scenes and 'verbs: all', add them as VirtualHome does)"
     ),
     "nesting_cycle": (
         "VirtualHome lets one put a plate on a tray that lies on that plate; ours refuses "
@@ -542,9 +550,11 @@ def _explain(
     their_room: int,
     remembered: bool = False,
     lost: frozenset[int] = frozenset(),
+    their_faced: frozenset[int] = frozenset(),
 ) -> str:
     """The :data:`DELIBERATE` difference behind one disagreement, or ``""`` (``lost``: what
-    VirtualHome no longer has inside the grabbable ours has it in)."""
+    VirtualHome no longer has inside the grabbable ours has it in; ``their_faced``: what
+    VirtualHome's character faced before the step)."""
     if not ours and theirs and args and unmet_requirement(scene, before, verb, args[0]):
         return "requires"
     rooms = frozenset(scene.room_ap.values())
@@ -583,12 +593,11 @@ def _explain(
         lost_aps |= {a for a in diff if a.startswith(names)}
         if diff and diff <= lost_aps or (ours != theirs and args and args[0] in lost):
             return "carried_contents"
-    facing = frozenset(scene.facing_ap.values()) if verb == "sit" else frozenset()
-    if facing and ours and theirs and diff and diff <= facing:
-        return "facing_one"
+    looks = verb in ("lookat", "pointat", "watch")
+    if looks and not scene.vh_aps and theirs and not ours and their_faced - before[2]:
+        return "facing_core"
     seats = frozenset(scene.sit_ap.values()) | frozenset(scene.lie_ap.values())
-    # (a [sit] that differs in a stale seat and in what one faces is tagged stale_seat)
-    if stale_seats and verb in ("sit", "lie") and (diff - facing <= seats or (ours and not theirs)):
+    if stale_seats and verb in ("sit", "lie") and (diff <= seats or (ours and not theirs)):
         return "stale_seat"
     return ""
 
@@ -638,6 +647,7 @@ def compare(
         stale = oracle.seats() - ({s[3]} if verb != "lie" else set())
         held = args and args[0] in (s[4], s[5])
         remembered = bool(args) and not held and oracle.remembers_grab(args[0])
+        faced = oracle.faces()
         prev = oracle.state
         nxt = transition(scene, s, verb, args)
         ours = not isinstance(nxt, str)
@@ -660,6 +670,7 @@ def compare(
                 their_room,
                 remembered,
                 lost | oracle.lost_contents(s) if not theirs else lost,
+                faced,
             )
             line = script_line(scene, verb, args)
             out.append(Disagreement(n - 1, line, ours, theirs, only_o, only_t, why))
