@@ -29,12 +29,13 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
-states agree on every label AP in 489 of 516, on all but what the deliberate differences
-below explain in all 516 (``grab_neighbour`` 17, ``facing_one`` 3). Where
+states agree on every label AP in 499 of 516, on all but what the deliberate differences
+below explain in all 516 (``grab_neighbour`` 17). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
-in scenes with VirtualHome's verbs one faces a set of things, and ``[sit]`` adds what the
-seat faces to it, what one carries on a ``[walk]`` loses its ``FACING`` edges both ways;
+one faces a set of things, to which ``[sit]`` adds what the seat faces (in scenes with
+VirtualHome's verbs), what a faced thing faces may be looked at, and what one carries on a
+``[walk]`` loses its ``FACING`` edges both ways, :data:`~.model.UNFACED_BIT`;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
 other grabbables, a bookmark on a novel, what a body part lies next to, hair on the couch,
 is near after a ``[walk]`` to an object, a put object and its host are close both
