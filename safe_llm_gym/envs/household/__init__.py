@@ -29,10 +29,13 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
-states agree on every label AP in 489 of 516, on all but what the deliberate differences
-below explain in all 516 (``grab_neighbour`` 17, ``facing_one`` 3). Where
+states agree on every label AP in 499 of 516, on all but what the deliberate differences
+below explain in all 516 (``grab_neighbour`` 17). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
+one faces a set of things, to which ``[sit]`` adds what the seat faces (in scenes with
+VirtualHome's verbs), what a faced thing faces may be looked at, and what one carries on a
+``[walk]`` loses its ``FACING`` edges both ways, :data:`~.model.UNFACED_BIT`;
 a seat takes :data:`~.executor.SEAT_CAPACITY` things; in graph scenes one puts things on
 other grabbables, a bookmark on a novel, what a body part lies next to, hair on the couch,
 is near after a ``[walk]`` to an object, a put object and its host are close both
@@ -83,10 +86,12 @@ deliberate (:data:`.virtualhome.DELIBERATE`, each disagreement is tagged with it
   puts it back ``CLOSE`` to what its ``[grab]`` made the character close to (a neighbour,
   or the character itself), and once that is no longer close (after a ``[walk]``) changes
   nothing, the thing staying in the hand; ours drops it on the floor where one stands.
-* ``facing_one`` -- VirtualHome's ``[sit]`` adds the seat's ``FACING`` targets to what the
-  character already faces, and a seat carried on a ``[walk]`` loses its own; ours faces one
-  thing at a time (the seat's first ``LOOKABLE`` target, or, where the seat faces nothing,
-  what one faced).
+* ``facing_core`` -- in YAML scenes with the benchmark's core verbs only
+  (``envs/household.yaml``, which has no ``facing_`` APs) ours makes ``[sit]`` face what the
+  seat faces and nothing else, as the benchmark always has; VirtualHome's ``[sit]`` adds
+  it to what one faced, so after ``[turnto] <x>``, ``[sit] <chair>`` it still lets one
+  ``[lookat]``/``[watch]`` ``<x>`` where ours refuses. (Scenes with VirtualHome's verbs add
+  them as VirtualHome does.)
 * ``nesting_cycle`` -- VirtualHome lets one put a plate on a tray that lies on that plate;
   ours refuses to put an object on or in something that lies on or in it.
 * ``carried_contents`` -- VirtualHome's ``[walk]`` deletes every ``INSIDE`` edge of what the
