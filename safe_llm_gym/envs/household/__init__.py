@@ -29,8 +29,7 @@ graphs in ours and in ``evolving_graph``
 every state AP; ``python bench/virtualhome.py`` does 10,000 steps and prints the count
 (``--steps 10000``: 0 undocumented in 22,000 steps), and runs VirtualHome's 518 programs on
 their own graphs: 516 execute to the end in ours as in ``evolving_graph``, and their final
-states agree on every label AP in 499 of 516, on all but what the deliberate differences
-below explain in all 516 (``grab_neighbour`` 17). Where
+states agree on every label AP in all 516 (commit ``e5ae6f8``). Where
 VirtualHome's semantics were sane and ours differed, ours follows it (walking to a box makes
 what is inside it close; a dropped object stays close; one faces what a faced seat faces;
 one faces a set of things, to which ``[sit]`` adds what the seat faces (in scenes with
