@@ -526,16 +526,14 @@ class Scene:
         return self.host_next_to(state, slot)
 
     def _poured(self, state: State, slot: int) -> bool:
-        g = self.grabbables[slot]
-        return bool(state[7] >> (model.FLAG_STRIDE * g + model.POURED_BIT) & 1)
+        return self.flag(state, self.grabbables[slot], model.POURED_BIT)
 
     def unmoved(self, state: State, slot: int) -> bool:
         """Whether the grabbable of ``slot`` lies where it started and was never grabbed
         (:data:`~.model.MOVED_BIT`): only then do a graph's proximity and further placements
         of it hold (VirtualHome's [grab] deletes them for good)."""
-        g = self.grabbables[slot]
-        return state[6][slot] == self.initial_parents[slot] and not (
-            state[7] >> (model.FLAG_STRIDE * g + model.MOVED_BIT) & 1
+        return state[6][slot] == self.initial_parents[slot] and not self.flag(
+            state, self.grabbables[slot], model.MOVED_BIT
         )
 
     def _on_close(self, state: State) -> set[int]:
@@ -656,8 +654,8 @@ class Scene:
         return -1 if first is None else ids[first]
 
     def flag(self, state: State, i: int, bit: int) -> bool:
-        """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in, 4 worn, 5 unfaced) of object
-        ``i``."""
+        """Bit ``bit`` (0 open, 1 on, 2 clean, 3 plugged in, 4 worn, 5 moved, 6 poured,
+        7 unfaced: :mod:`.model`'s ``*_BIT``) of object ``i``."""
         return bool(state[7] >> (model.FLAG_STRIDE * i + bit) & 1)
 
     def faced_by(self, state: State, i: int) -> frozenset[int]:
